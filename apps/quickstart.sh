@@ -19,7 +19,7 @@ packages=(
   libbullet-dev libode-dev libeigen3-dev libsundials-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev libspdlog-dev libpugixml-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libjs-chart.js chromium
+  libjs-chart.js chromium python3-meshio
 )
 missing=()
 for p in "${packages[@]}"; do

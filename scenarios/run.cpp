@@ -8,6 +8,7 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -18,6 +19,7 @@
 #include "bodies/load.h"
 #include "bodies/measure.h"
 #include "bodies/posture.h"
+#include "bodies/soft/body_muscles.h"
 #include "engine/core/csv.h"
 #include "engine/core/error.h"
 #include "engine/core/units.h"
@@ -25,6 +27,7 @@
 #include "injury/head.h"
 #include "injury/head_risk.h"
 #include "scenarios/report.h"
+#include "scenarios/vtk.h"
 #include "vehicles/model.h"
 #include "vehicles/vehicle.h"
 
@@ -139,11 +142,37 @@ bool run_scenario(const Scenario& s, output::RunDirectory& out, const RunOptions
   const char side = s.body.struck_right ? 'r' : 'l';
   const double dt = s.simulation.dt_s;
 
-  // ---- build: world, ground, body in its posture, vehicle ----------------------------------------------
+  // ---- build: body model in its posture, soft leg muscles, world, ground, body, vehicle ------------------
+  const bodies::BodyModel model = bodies::load_body_model((data / "bodies" / s.body.model).string());
+  const bodies::Posture posture = bodies::for_struck_side(
+      bodies::load_posture((data / "bodies" / s.body.model / "postures" / (s.body.posture + ".yaml")).string(), model),
+      model, side);
+  const std::vector<bodies::Pose> poses0 = bodies::solve_posture(model, posture);
+
   engine::WorldSettings ws;
   ws.backend = s.simulation.backend;
   ws.dt = dt;
   ws.substeps = s.simulation.substeps;
+  // Soft leg muscles (issue 5): built in the posture of t = 0, their mass taken out of the bones; the world's
+  // sub-step is chosen so that every soft body is stable.
+  std::optional<bodies::soft::SoftLegPlan> soft_plan;
+  if (s.body.soft_muscles) {
+    const auto lib = bodies::soft::load_muscle_library((data / "bodies" / s.body.model / "muscles").string());
+    bodies::soft::MeshSettings mesh = lib.mesh;
+    if (s.body.muscle_mesh.elements_per_length) mesh.elements_per_length = *s.body.muscle_mesh.elements_per_length;
+    if (s.body.muscle_mesh.cross_section_cells) mesh.cross_section_cells = *s.body.muscle_mesh.cross_section_cells;
+    soft_plan = bodies::soft::plan_soft_legs(lib, model, poses0, mesh);
+    const int need = soft_plan->substeps(dt);
+    log.info("soft leg muscles: {} volumes, {} nodes, {} tetrahedra, {:.3f} kg ({} elements per length, {} cross-section "
+             "cells); stable sub-step {:.3g} s (set by {}), {} sub-step(s) needed at dt = {:g} s",
+             soft_plan->legs.volumes.size(), soft_plan->mass.nodes, soft_plan->mass.tets, soft_plan->mass.total,
+             mesh.elements_per_length, mesh.cross_section_cells, soft_plan->h_stable, soft_plan->h_stable_body, need, dt);
+    if (need > ws.substeps) {
+      log.info("simulation.substeps raised from {} to {} for the soft bodies", ws.substeps, need);
+      ws.substeps = need;
+    }
+    ws.bullet_deformable_world = true;
+  }
   auto world = engine::make_world(ws);
   log.info("engine: {}", world->describe());
 
@@ -151,17 +180,18 @@ bool run_scenario(const Scenario& s, output::RunDirectory& out, const RunOptions
   ground.material.friction = s.ground_friction;
   world->add_ground(ground);
 
-  const bodies::BodyModel model = bodies::load_body_model((data / "bodies" / s.body.model).string());
-  const bodies::Posture posture = bodies::for_struck_side(
-      bodies::load_posture((data / "bodies" / s.body.model / "postures" / (s.body.posture + ".yaml")).string(), model),
-      model, side);
   bodies::AssemblyOptions ao;
   ao.posture_hold = s.body.posture_hold;
   ao.fix_pelvis = s.body.hip_fixed;
-  const bodies::AssembledBody body = bodies::assemble(*world, model, posture, ao);
-  log.info("body {}: {} segments, {} joints, {} bone springs, mass {:.3f} kg, posture {} (struck side {})", model.name,
-           body.model.segments.size(), body.model.joints.size(), body.model.springs.size(), body.model.total_mass(),
-           s.body.posture, s.body.struck_right ? "right" : "left");
+  const bodies::AssembledBody body = bodies::assemble(*world, soft_plan ? soft_plan->model : model, poses0, ao);
+  bodies::soft::SoftLegs soft;
+  if (soft_plan) soft = bodies::soft::add_soft_legs(*world, body, *soft_plan);
+  const double soft_mass = soft_plan ? soft_plan->mass.total : 0.0;
+  log.info("body {}: {} segments, {} joints, {} bone springs, mass {:.3f} kg (bones {:.3f} kg + soft muscles {:.3f} kg), "
+           "posture {} (struck side {})",
+           model.name, body.model.segments.size(), body.model.joints.size(), body.model.springs.size(),
+           body.model.total_mass() + soft_mass, body.model.total_mass(), soft_mass, s.body.posture,
+           s.body.struck_right ? "right" : "left");
 
   const int head_seg = body.model.segment_index("head");
   if (head_seg < 0) throw InputError(fmt::format("body model '{}': no segment named 'head' (needed for HIC)", model.name));
@@ -213,7 +243,8 @@ bool run_scenario(const Scenario& s, output::RunDirectory& out, const RunOptions
     joint_cols.push_back(fmt::format("knee_{}_included_deg", sd));
     joint_cols.push_back(fmt::format("hip_{}_included_deg", sd));
   }
-  std::vector<std::string> ts_cols{"t_s", "head_acc_x_mps2", "head_acc_y_mps2", "head_acc_z_mps2", "head_acc_res_g"};
+  std::vector<std::string> ts_cols{"t_s", "head_acc_x_mps2", "head_acc_y_mps2", "head_acc_z_mps2", "head_acc_res_g",
+                                   "com_x_m", "com_y_m", "com_z_m"};
   for (const auto& sec : body.model.sections)
     for (const char* q : {"N_N", "Vy_N", "Vz_N", "T_Nm", "My_Nm", "Mz_Nm"}) ts_cols.push_back(sec.name + "_" + q);
   if (car)
@@ -249,16 +280,26 @@ bool run_scenario(const Scenario& s, output::RunDirectory& out, const RunOptions
   // The residual contains what the engines dissipate without reporting it (ground contact and friction, hard
   // joint limits, bone-spring damping).
   double joint_work = 0.0;
+  // Energies of the whole pedestrian: rigid bodies plus soft-body nodes (kinetic, gravity, strain).
+  const auto soft_sum = [&](double (engine::World::*f)(engine::SoftBodyId) const) {
+    double e = 0.0;
+    for (auto id : soft.ids) e += ((*world).*f)(id);
+    return e;
+  };
+  const auto kinetic = [&]() { return world->kinetic_energy() + soft_sum(&engine::World::soft_kinetic_energy); };
+  const auto potential = [&]() { return world->potential_energy() + soft_sum(&engine::World::soft_potential_energy); };
+  const auto elastic = [&]() { return world->spring_energy() + soft_sum(&engine::World::soft_elastic_energy); };
+  double soft_j_min = std::numeric_limits<double>::infinity(), soft_anchor_err = 0.0;
   const auto contact_energy = [&]() {
     return car && car_stepped ? car->contact().energy() : vehicles::ContactEnergy{};
   };
   const auto vehicle_frame = [&]() { return car_stepped ? car->frame() : X_WV_initial; };
   const auto mech_energy = [&]() {
     const double stored = contact_energy().stored;
-    return world->kinetic_energy() + world->potential_energy() + world->spring_energy() + stored;
+    return kinetic() + potential() + elastic() + stored;
   };
   const double e0 = mech_energy();
-  double e_scale = std::max(1.0, world->kinetic_energy());
+  double e_scale = std::max(1.0, kinetic());
   double energy_error_abs = 0.0;  // max |residual| [J]
   std::string failure;
   Vec3 v_head_prev = world->linear_velocity(head);
@@ -305,6 +346,21 @@ bool run_scenario(const Scenario& s, output::RunDirectory& out, const RunOptions
     const Vec3 a = n > 0 ? Vec3(ax.back(), ay.back(), az.back()) : Vec3::Zero();
     for (int k = 0; k < 3; ++k) row.push_back(a[k]);
     row.push_back(a.norm() / units::g0);
+    {  // whole-body COM: rigid segments and soft-body nodes
+      const double m_rigid = body.model.total_mass();
+      Vec3 mx = m_rigid * bodies::body_com(*world, body);
+      double mt = m_rigid;
+      for (auto id : soft.ids) {
+        const auto x = world->node_positions(id);
+        const auto& nm = world->soft_body_desc(id).node_mass;
+        for (std::size_t i = 0; i < x.size(); ++i) {
+          mx += nm[i] * x[i];
+          mt += nm[i];
+        }
+      }
+      const Vec3 com = mx / mt;
+      for (int k = 0; k < 3; ++k) row.push_back(com[k]);
+    }
     for (std::size_t i = 0; i < body.model.sections.size(); ++i) {
       const auto L = bodies::section_load(*world, body, body.model.sections[i].name);
       for (double v : {L.force.x(), L.force.y(), L.force.z(), L.moment.x(), L.moment.y(), L.moment.z()}) row.push_back(v);
@@ -321,7 +377,15 @@ bool run_scenario(const Scenario& s, output::RunDirectory& out, const RunOptions
         row.push_back(car_stepped ? car->contact().zone(z).normal_force : 0.0);
         rec["zone_" + vmodel.zones[static_cast<std::size_t>(z)].name].push_back(row.back());
       }
-    const double ke = world->kinetic_energy(), pe = world->potential_energy(), el = world->spring_energy();
+    const double ke = kinetic(), pe = potential(), el = elastic();
+    if (!soft.ids.empty()) {
+      const double j = bodies::soft::soft_min_volume_ratio(*world, soft);
+      soft_j_min = std::min(soft_j_min, j);
+      soft_anchor_err = std::max(soft_anchor_err, bodies::soft::soft_anchor_error_max(*world, soft));
+      rec["soft_j_min"].push_back(j);
+      if (!(j > 0.0))
+        throw NumericalError(fmt::format("a soft-muscle tetrahedron inverted at t = {:.6f} s (volume ratio J = {:.3g})", t, j));
+    }
     const auto ce = contact_energy();
     const double stored = ce.stored, w_vehicle = ce.work_on_targets, dissipated = ce.dissipated();
     const double err = (ke + pe + el + stored) - e0 - w_vehicle - joint_work;
@@ -337,9 +401,58 @@ bool run_scenario(const Scenario& s, output::RunDirectory& out, const RunOptions
         snapshots.push_back({t, poses, car ? vehicle_frame() : engine::Pose{}});
   };
 
+  // ---- VTK series (output.vtk): bones (the collision shapes) and soft muscle volumes --------------------------
+  std::optional<vtk::Series> vtk_series;
+  const std::int64_t vtk_every = std::max<std::int64_t>(1, std::llround(1.0 / (s.output.vtk_sample_rate_hz * dt)));
+  std::vector<std::vector<double>> rest_volume(soft.ids.size());  // per soft body and tetrahedron [m^3]
+  std::vector<std::vector<double>> tet_zone(soft.ids.size());     // tissue index per tetrahedron
+  if (s.output.vtk) {
+    vtk_series.emplace(fs::path(out.path("vtk")), std::vector<std::string>{"bones", "muscles"});
+    for (std::size_t k = 0; k < soft.ids.size(); ++k) {
+      const auto& d = world->soft_body_desc(soft.ids[k]);
+      for (std::size_t t = 0; t < d.tets.size(); ++t) {
+        const auto& T = d.tets[t];
+        rest_volume[k].push_back(engine::tet_volume(d.nodes[T[0]], d.nodes[T[1]], d.nodes[T[2]], d.nodes[T[3]]));
+        tet_zone[k].push_back(d.tet_material.empty() ? 2.0 : d.tet_material[t]);
+      }
+    }
+    log.info("vtk: {}/series.pvd every {} step(s) ({:g} Hz); parts bones, muscles", out.path("vtk"), vtk_every,
+             1.0 / (vtk_every * dt));
+  }
+  const auto write_vtk = [&](double t) {
+    vtk::Mesh bones, muscles;
+    for (std::size_t g = 0; g < body.bodies.size(); ++g) {
+      const engine::Pose X = world->pose(body.bodies[g]);
+      for (const auto& shape : world->body_desc(body.bodies[g]).shapes) {
+        vtk::Mesh m = vtk::tessellate(shape, X);
+        m.cell_scalars["segment"] = std::vector<double>(static_cast<std::size_t>(m.cell_count()), double(g));
+        bones.append(m);
+      }
+    }
+    for (std::size_t k = 0; k < soft.ids.size(); ++k) {
+      const auto& d = world->soft_body_desc(soft.ids[k]);
+      const auto x = world->node_positions(soft.ids[k]);
+      vtk::Mesh m;
+      m.add_tets(x, d.tets);
+      std::vector<double> J(d.tets.size());
+      for (std::size_t e = 0; e < d.tets.size(); ++e) {
+        const auto& T = d.tets[e];
+        J[e] = engine::tet_volume(x[T[0]], x[T[1]], x[T[2]], x[T[3]]) / rest_volume[k][e];
+      }
+      m.cell_scalars["volume_ratio_J"] = std::move(J);
+      m.cell_scalars["zone_tendon0_transition1_belly2"] = tet_zone[k];
+      m.cell_scalars["muscle"] = std::vector<double>(d.tets.size(), double(k));
+      m.point_vectors["velocity_mps"] = world->node_velocities(soft.ids[k]);
+      muscles.append(m);
+    }
+    vtk_series->write(t, {bones, muscles});
+  };
+
   // ---- stepping ----------------------------------------------------------------------------------------
   sample(0.0);
+  if (vtk_series) write_vtk(0.0);
   std::int64_t step = 0;
+  double engine_wall = 0.0;  // wall time inside World::step() [s]
   try {
     auto js = bodies::joint_state(*world, body);  // carried from one step's end to the next step's start
     for (step = 1; step <= n_steps; ++step) {
@@ -349,7 +462,9 @@ bool run_scenario(const Scenario& s, output::RunDirectory& out, const RunOptions
         car->before_step(*world);
         car_stepped = true;
       }
+      const auto t_step0 = std::chrono::steady_clock::now();
       world->step();
+      engine_wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t_step0).count();
       // Work of the passive joint loads over the step (load held, rates averaged over the step).
       auto js1 = bodies::joint_state(*world, body);
       for (std::size_t j = 0; j < loads.size(); ++j)
@@ -366,6 +481,7 @@ bool run_scenario(const Scenario& s, output::RunDirectory& out, const RunOptions
       ax.push_back(a.x());
       ay.push_back(a.y());
       az.push_back(a.z());
+      if (vtk_series && step % vtk_every == 0) write_vtk(world->time());
       if (step % every == 0) {
         sample(world->time());
         if (opt.on_sample && !opt.on_sample(world->time())) {
@@ -386,6 +502,7 @@ bool run_scenario(const Scenario& s, output::RunDirectory& out, const RunOptions
   auto& sm = out.summary();
   sm["simulated_time_s"] = t_end;
   sm["steps"] = world->step_count();
+  sm["engine_step_wall_s"] = engine_wall;  // wall time inside the engine's step (the rest: our loads, outputs)
   sm["dt_s"] = dt;
   sm["substeps"] = ws.substeps;
   sm["backend"] = engine::to_string(ws.backend);
@@ -394,7 +511,22 @@ bool run_scenario(const Scenario& s, output::RunDirectory& out, const RunOptions
   sm["joint_count"] = world->joint_count();
   sm["spring_count"] = world->spring_count();
   sm["body_segments"] = body.model.segments.size();
-  sm["body_mass_kg"] = body.model.total_mass();
+  sm["body_mass_kg"] = body.model.total_mass() + soft_mass;
+  sm["soft_muscles"] = !soft.ids.empty();
+  if (vtk_series) sm["vtk"] = {{"pvd", "vtk/series.pvd"}, {"frames", vtk_series->frames()}};
+  if (soft_plan) {
+    sm["soft_bodies"] = soft.ids.size();
+    sm["soft_nodes"] = soft.nodes;
+    sm["soft_tets"] = soft.tets;
+    sm["soft_anchors"] = soft.anchors;
+    sm["soft_mass_kg"] = soft_mass;
+    sm["bone_mass_kg"] = body.model.total_mass();
+    sm["soft_min_volume_ratio"] = finite_or_null(soft_j_min);
+    sm["soft_anchor_error_max_m"] = soft_anchor_err;
+    sm["soft_stable_substep_s"] = soft_plan->h_stable;
+    sm["soft_stable_substep_body"] = soft_plan->h_stable_body;
+    sm["soft_substeps_needed"] = soft_plan->substeps(dt);
+  }
   sm["muscles"] = to_string(s.muscles);
   // Relative to the largest energy in play (vehicle work, kinetic energy, or 1 J), taken over the whole run.
   const double energy_error_max = energy_error_abs / e_scale;
@@ -538,6 +670,12 @@ bool run_scenario(const Scenario& s, output::RunDirectory& out, const RunOptions
     };
     r.facts = {{"status", failure.empty() ? std::string(output::kNormal) : std::string(output::kError) + ": " + failure},
                {"simulated time", fmt::format("{:.1f} ms ({} steps of {:g} ms)", t_end * 1e3, world->step_count(), dt * 1e3)}};
+    r.facts.push_back(
+        {"body", soft_plan ? fmt::format("AM50 with soft leg muscles: {} volumes, {} nodes, {} tetrahedra, {:.2f} kg; "
+                                         "smallest volume ratio J {:.3f}, largest anchor error {:.2g} mm",
+                                         soft.ids.size(), soft.nodes, soft.tets, soft_mass, soft_j_min,
+                                         soft_anchor_err * 1e3)
+                           : std::string("AM50, rigid bones and lumped soft tissue (no soft muscle volumes)")});
     if (enough_head) {
       r.facts.push_back({"HIC15", fmt::format("{:.1f} (window {:.1f} – {:.1f} ms)", head_res.hic15.value,
                                               head_res.hic15.t1_s * 1e3, head_res.hic15.t2_s * 1e3)});

@@ -83,17 +83,15 @@ Scenario parse_scenario(const std::string& text, const std::string& name, const 
                                "tb024_midstance", false);
   s.body.struck_right = body["struck_side"].choice_or("right", {"right", "left"}) == "right";
   auto soft = body["soft_muscles"];
-  // Soft 3D muscle volumes are not in this version yet: the default is the rigid body on both backends.
-  s.body.soft_muscles = soft.boolean_or(false);
+  // Soft 3D leg-muscle volumes: the default on bullet; the ode backend has rigid bones only.
+  s.body.soft_muscles = soft.boolean_or(s.simulation.backend == engine::Backend::bullet);
   if (s.body.soft_muscles && s.simulation.backend == engine::Backend::ode)
-    soft.error("true needs simulation.backend: bullet (the ode backend has rigid bones only)");
-  else if (s.body.soft_muscles)
-    soft.error("true is not available in this version yet (soft 3D muscle volumes come with a later release); use false");
+    soft.error("true needs simulation.backend: bullet (the ode backend has rigid bones only; use false on ode)");
   auto mesh = body["muscle_mesh"];
-  s.body.muscle_mesh.elements_per_length =
-      static_cast<int>(mesh["elements_per_length"].integer_or(s.body.muscle_mesh.elements_per_length, cfg::between(2, 200)));
-  s.body.muscle_mesh.cross_section_cells =
-      static_cast<int>(mesh["cross_section_cells"].integer_or(s.body.muscle_mesh.cross_section_cells, cfg::between(1, 20)));
+  if (mesh["elements_per_length"].present())
+    s.body.muscle_mesh.elements_per_length = static_cast<int>(mesh["elements_per_length"].integer(cfg::between(2, 200)));
+  if (mesh["cross_section_cells"].present())
+    s.body.muscle_mesh.cross_section_cells = static_cast<int>(mesh["cross_section_cells"].integer(cfg::between(1, 20)));
   s.body.hip_fixed = body["hip_fixed"].boolean_or(false);
   s.body.posture_hold = body["posture_hold"].boolean_or(false);
 
@@ -136,6 +134,10 @@ Scenario parse_scenario(const std::string& text, const std::string& name, const 
     out["sample_rate_hz"].error(fmt::format("must be <= 1/simulation.dt_s ({:g} Hz), found {:g} Hz",
                                             1.0 / s.simulation.dt_s, s.output.sample_rate_hz));
   s.output.vtk = out["vtk"].boolean_or(false);
+  s.output.vtk_sample_rate_hz = out["vtk_sample_rate_hz"].number_or(200.0, cfg::between(1.0, 1.0e6, "Hz"));
+  if (s.output.vtk_sample_rate_hz * s.simulation.dt_s > 1.0 + 1e-9)
+    out["vtk_sample_rate_hz"].error(fmt::format("must be <= 1/simulation.dt_s ({:g} Hz), found {:g} Hz",
+                                                1.0 / s.simulation.dt_s, s.output.vtk_sample_rate_hz));
 
   doc.finish();
   s.resolved_yaml = doc.dump();

@@ -7,7 +7,8 @@
 //     posture: <file in data/bodies/<model>/postures/ without .yaml>   [tb024_midstance]
 //     struck_side: right | left                  [right]  the side facing the vehicle
 //     soft_muscles: true | false                 [true on bullet, false on ode]
-//     muscle_mesh: { elements_per_length, cross_section_cells }        (soft muscles only)
+//     muscle_mesh: { elements_per_length, cross_section_cells }  (soft muscles only; defaults in
+//                                                  data/bodies/am50/muscles/muscles.yaml mesh)
 //     hip_fixed: true | false                    [false]  pelvis fixed to the world (gait rigs)
 //     posture_hold: true | false                 [false]  PD hold of the initial posture (stand-in for tone)
 //   muscles:
@@ -28,7 +29,8 @@
 //     friction: >= 0                             [0.3]  (TB024 boundary conditions, tb024-and-pedestrian-data.md §2.3)
 //   output:
 //     sample_rate_hz: > 0                        [10000]  time histories; head acceleration at >= 10 kHz
-//     vtk: true | false                          [false]
+//     vtk: true | false                          [false]  vtk/ series of bones and soft volumes (.vtu + .pvd)
+//     vtk_sample_rate_hz: > 0                    [200]    frames per second of simulated time in vtk/
 #pragma once
 
 #include <optional>
@@ -41,16 +43,17 @@ namespace ped::scenarios {
 
 enum class MuscleRepresentation { passive, one_d, hybrid };
 
+/// Mesh resolution overrides; absent values take the muscle library's defaults (muscles.yaml mesh).
 struct MuscleMesh {
-  int elements_per_length = 12;  ///< tetrahedral cells along a muscle's length [-]
-  int cross_section_cells = 3;   ///< cells across the cross-section (each direction) [-]
+  std::optional<int> elements_per_length;  ///< tetrahedral cells along a muscle's length [-]
+  std::optional<int> cross_section_cells;  ///< cells across the cross-section (each direction) [-]
 };
 
 struct BodySpec {
   std::string model = "am50";
   std::string posture = "tb024_midstance";
   bool struck_right = true;  ///< struck side: true = right side faces the vehicle
-  bool soft_muscles = false;
+  bool soft_muscles = true;  ///< soft leg-muscle volumes (bullet only; parse_scenario: default true on bullet)
   MuscleMesh muscle_mesh;
   bool hip_fixed = false;
   bool posture_hold = false;
@@ -79,6 +82,7 @@ struct SimulationSpec {
 struct OutputSpec {
   double sample_rate_hz = 10000.0;
   bool vtk = false;
+  double vtk_sample_rate_hz = 200.0;  ///< [Hz]
 };
 
 struct Scenario {

@@ -43,6 +43,13 @@ SoftMuscleBody to_soft_body(const MuscleVolume& v, const std::array<TissueMateri
   d.filter = o.filter;
   out.tet_tissue.reserve(v.tet_zone.size());
   for (Zone z : v.tet_zone) out.tet_tissue.push_back(tissue_of(z));
+  if (o.zone_materials) {
+    require(o.damping == 0.0, v.name, "damping", "= 0 s with zone materials (per-tetrahedron materials are undamped)",
+            o.damping, "s");
+    d.materials.assign(out.materials.begin(), out.materials.end());
+    d.tet_material.reserve(out.tet_tissue.size());
+    for (Tissue t : out.tet_tissue) d.tet_material.push_back(static_cast<int>(t));
+  }
   out.origin = v.origin;
   out.insertion = v.insertion;
   if (anchor_body) {

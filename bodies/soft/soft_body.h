@@ -1,10 +1,9 @@
 // Conversion of a posed muscle volume into the engine's soft-body description (engine/api/world.h).
 //
-// engine::SoftBodyDesc carries ONE Neo-Hookean material per soft body (NeoHookeanMaterial), so the zone
-// materials cannot all be passed: the body gets the material of `SoftBodyOptions::material_tissue` (default
-// the belly) and the per-tetrahedron tissue with the three materials is returned alongside, for an engine
-// that accepts per-element materials (docs/soft-muscles.md, "Engine needs"). The fibre strands (EHTM
-// elements of the active-muscle issue) carry the tendon's axial stiffness.
+// Each tetrahedron gets the material of its zone (engine::SoftBodyDesc::materials / tet_material: tendon,
+// transition zone, belly; the tendon and transition carriers capped for the explicit step, see
+// carrier_materials()); `SoftBodyDesc::material` is the belly's. The fibre strands (EHTM elements of the
+// active-muscle issue) carry the tendon's axial stiffness.
 #pragma once
 
 #include <array>
@@ -27,6 +26,9 @@ struct SoftBodyOptions {
   engine::CollisionFilter filter;
   bool anchor_origin = true;
   bool anchor_insertion = true;
+  /// Each tetrahedron gets the material of its zone (SoftBodyDesc::materials / tet_material: tendon, transition,
+  /// belly); false: the whole body gets the material of `material_tissue`. Needs damping = 0.
+  bool zone_materials = true;
 };
 
 /// Chooses the engine body of one anchor node: the set (its OpenSim body and AM50 frame) and the node's

@@ -632,6 +632,26 @@ void validate_soft_body(const SoftBodyDesc& d, int index) {
           d.material.lambda, "Pa");
   require(d.material.damping >= 0 && std::isfinite(d.material.damping), obj, "damping", ">= 0 s",
           d.material.damping, "s");
+  if (!d.tet_material.empty() || !d.materials.empty()) {
+    check(d.tet_material.size() == d.tets.size(),
+          "{}: tet_material must have one material index per tetrahedron ({}), got {}", obj, d.tets.size(),
+          d.tet_material.size());
+    const int nm = static_cast<int>(d.materials.size());
+    for (size_t t = 0; t < d.tets.size(); ++t)
+      check(d.tet_material[t] >= 0 && d.tet_material[t] < nm,
+            "{}: tetrahedron {} has material index {}, which does not exist ({} materials)", obj, t,
+            d.tet_material[t], nm);
+    for (int k = 0; k < nm; ++k) {
+      const NeoHookeanMaterial& m = d.materials[static_cast<size_t>(k)];
+      const std::string param = fmt::format("materials[{}]", k);
+      require(m.mu > 0 && std::isfinite(m.mu), obj, param + ".mu", "> 0 Pa", m.mu, "Pa");
+      require(m.lambda >= 0 && std::isfinite(m.lambda), obj, param + ".lambda", ">= 0 Pa", m.lambda, "Pa");
+      require(m.damping == 0.0, obj, param + ".damping", "= 0 s (per-tetrahedron materials are undamped)",
+              m.damping, "s");
+    }
+    require(d.material.damping == 0.0, obj, "damping",
+            "= 0 s with per-tetrahedron materials (the backend damps per body)", d.material.damping, "s");
+  }
   std::vector<char> anchored(n, 0);
   for (const auto& a : d.anchors) {
     check(a.node >= 0 && a.node < n, "{}: anchor node {} does not exist ({} nodes)", obj, a.node, n);
@@ -657,7 +677,6 @@ SoftStableStep estimate_soft_stable_dt(const SoftBodyDesc& d, double safety) {
     vol[t] = tet_volume(d.nodes[T[0]], d.nodes[T[1]], d.nodes[T[2]], d.nodes[T[3]]);
     for (int k : T) node_volume[k] += vol[t];
   }
-  const double modulus = d.material.lambda + 2 * d.material.mu;  // P-wave modulus [Pa]
   SoftStableStep out;
   out.safety = safety;
   double best = kInf;
@@ -674,7 +693,8 @@ SoftStableStep estimate_soft_stable_dt(const SoftBodyDesc& d, double safety) {
     }
     double rho = 0;  // the element's volume share of each node's mass, over the element volume
     for (int k : T) rho += d.node_mass[k] / node_volume[k];
-    const double c = std::sqrt(modulus / rho);
+    const NeoHookeanMaterial& m = d.material_of(t);
+    const double c = std::sqrt((m.lambda + 2 * m.mu) / rho);  // P-wave modulus over density
     out.l_min_mesh = std::min(out.l_min_mesh, l);
     if (l / c < best) {
       best = l / c;

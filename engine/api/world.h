@@ -304,6 +304,15 @@ struct SoftBodyDesc {
   /// and its own bone pieces; the anchored nodes sit on or inside the bone shape, so contact there would
   /// fight the anchors). true: it collides with them like with any other body (anchored nodes excepted).
   bool collide_with_anchor_bodies = false;
+  /// Addition (issue 5). Per-tetrahedron materials (a muscle's tendon, transition zone and belly): empty ->
+  /// every tetrahedron has `material`; otherwise `tet_material` has one index per tetrahedron into
+  /// `materials`. Per-tetrahedron materials must be undamped (damping 0 s; the backend damps per body).
+  std::vector<NeoHookeanMaterial> materials;
+  std::vector<int> tet_material;
+  /// The material of tetrahedron t (`material` without per-tetrahedron materials).
+  const NeoHookeanMaterial& material_of(std::size_t t) const {
+    return tet_material.empty() ? material : materials[static_cast<std::size_t>(tet_material[t])];
+  }
 };
 
 struct BodyState {

@@ -148,8 +148,77 @@ class NeoHookeanForce : public btDeformableNeoHookeanForce {
   }
   btDeformableLagrangianForceType getForceType() override { return btDeformableLagrangianForceType(type_); }
 
+  /// Per-tetrahedron materials (SoftBodyDesc::materials / tet_material; the force serves one soft body).
+  /// Bullet's own loops are kept, with its m_mu / m_lambda set per tetrahedron before its firstPiola() and
+  /// elasticEnergyDensity() (undamped: validate_soft_body() refuses damping here).
+  void set_per_tet(const std::vector<NeoHookeanMaterial>& materials, const std::vector<int>& tet_material) {
+    per_tet_.clear();
+    per_tet_.reserve(tet_material.size());
+    for (int k : tet_material) {
+      const NeoHookeanMaterial& m = materials[static_cast<std::size_t>(k)];
+      per_tet_.push_back({4.0 / 3.0 * m.mu, m.lambda + 5.0 / 6.0 * m.mu});
+    }
+  }
+
+  void addScaledElasticForce(btScalar scale, TVStack& force) override {
+    if (per_tet_.empty()) return btDeformableNeoHookeanForce::addScaledElasticForce(scale, force);
+    const btVector3 grad_n0(-1, -1, -1);
+    for (int i = 0; i < m_softBodies.size(); ++i) {
+      btSoftBody* psb = m_softBodies[i];
+      if (!psb->isActive()) continue;
+      for (int j = 0; j < psb->m_tetras.size(); ++j) {
+        btSoftBody::Tetra& tetra = psb->m_tetras[j];
+        m_mu = per_tet_[static_cast<std::size_t>(j)][0];
+        m_lambda = per_tet_[static_cast<std::size_t>(j)][1];
+        btMatrix3x3 P;
+        firstPiola(psb->m_tetraScratches[j], P);
+        const btMatrix3x3 f123 = P * tetra.m_Dm_inverse.transpose();
+        const btVector3 f0 = f123 * grad_n0;
+        const btScalar s1 = scale * tetra.m_element_measure;
+        force[tetra.m_n[0]->index] -= s1 * f0;
+        force[tetra.m_n[1]->index] -= s1 * f123.getColumn(0);
+        force[tetra.m_n[2]->index] -= s1 * f123.getColumn(1);
+        force[tetra.m_n[3]->index] -= s1 * f123.getColumn(2);
+      }
+    }
+  }
+
+  double totalElasticEnergy(btScalar dt) override {
+    if (per_tet_.empty()) return btDeformableNeoHookeanForce::totalElasticEnergy(dt);
+    double energy = 0;
+    for (int i = 0; i < m_softBodies.size(); ++i) {
+      btSoftBody* psb = m_softBodies[i];
+      if (!psb->isActive()) continue;
+      for (int j = 0; j < psb->m_tetraScratches.size(); ++j) {
+        m_mu = per_tet_[static_cast<std::size_t>(j)][0];
+        m_lambda = per_tet_[static_cast<std::size_t>(j)][1];
+        energy += psb->m_tetras[j].m_element_measure * elasticEnergyDensity(psb->m_tetraScratches[j]);
+      }
+    }
+    return energy;
+  }
+
+  /// Elastic energy of the undeformed body (Bullet's density is not zero at rest) [J].
+  double rest_energy(const btSoftBody* psb) {
+    btSoftBody::TetraScratch rest;
+    rest.m_F.setIdentity();
+    rest.m_cofF.setIdentity();
+    rest.m_J = 1;
+    rest.m_trace = 3;
+    double e = 0;
+    for (int t = 0; t < psb->m_tetras.size(); ++t) {
+      if (!per_tet_.empty()) {
+        m_mu = per_tet_[static_cast<std::size_t>(t)][0];
+        m_lambda = per_tet_[static_cast<std::size_t>(t)][1];
+      }
+      e += elasticEnergyDensity(rest) * psb->m_tetras[t].m_element_measure;
+    }
+    return e;
+  }
+
  private:
   int type_;
+  std::vector<std::array<btScalar, 2>> per_tet_;  // Bullet's (mu_b, lambda_b) per tetrahedron [Pa]
 };
 
 /// External nodal loads in the deformable world (btSoftBody::addForce is ignored there; pitfall 3). The
@@ -243,9 +312,41 @@ class PedDeformableWorld final : public btDeformableMultiBodyDynamicsWorld {
   void filtered_geometric_collision(btScalar h) {
     constexpr int kCcdPasses = 5;  // btDeformableMultiBodyDynamicsWorld's default m_ccdIterations
     btSoftBodyArray& sb = getSoftBodyArray();
-    for (int i = 0; i < sb.size(); ++i) {
+    // Broad phase: only allowed pairs whose boxes swept over the step (plus both margins) overlap are collided,
+    // and only their bodies' trees are refitted.
+    const int n_sb = sb.size();
+    std::vector<btVector3> lo(static_cast<std::size_t>(n_sb)), hi(static_cast<std::size_t>(n_sb));
+    for (int i = 0; i < n_sb; ++i) {
       btSoftBody* p = sb[i];
-      if (!p->isActive()) continue;
+      btVector3 a(BT_LARGE_FLOAT, BT_LARGE_FLOAT, BT_LARGE_FLOAT), b = -a;
+      for (int n = 0; n < p->m_nodes.size(); ++n) {
+        const btVector3& x = p->m_nodes[n].m_x;
+        const btVector3 y = x + h * p->m_nodes[n].m_v;
+        a.setMin(x);
+        a.setMin(y);
+        b.setMax(x);
+        b.setMax(y);
+      }
+      const btScalar m = p->getCollisionShape()->getMargin();
+      lo[static_cast<std::size_t>(i)] = a - btVector3(m, m, m);
+      hi[static_cast<std::size_t>(i)] = b + btVector3(m, m, m);
+    }
+    std::vector<std::pair<int, int>> pairs;
+    std::vector<char> involved(static_cast<std::size_t>(n_sb), 0);
+    for (int i = 0; i < n_sb; ++i)
+      for (int j = i + 1; j < n_sb; ++j) {
+        if (!sb[i]->isActive() || !sb[j]->isActive() || !hooks_->soft_pair_collides(i, j)) continue;
+        const auto I = static_cast<std::size_t>(i), J = static_cast<std::size_t>(j);
+        bool overlap = true;
+        for (int k = 0; k < 3; ++k) overlap = overlap && lo[I][k] <= hi[J][k] && lo[J][k] <= hi[I][k];
+        if (!overlap) continue;
+        pairs.emplace_back(i, j);
+        involved[I] = involved[J] = 1;
+      }
+    if (pairs.empty()) return;
+    for (int i = 0; i < n_sb; ++i) {
+      if (!involved[static_cast<std::size_t>(i)]) continue;
+      btSoftBody* p = sb[i];
       p->updateFaceTree(true, false);
       p->updateNodeTree(true, false);
       for (int f = 0; f < p->m_faces.size(); ++f) {
@@ -254,9 +355,9 @@ class PedDeformableWorld final : public btDeformableMultiBodyDynamicsWorld {
       }
     }
     for (int pass = 0; pass < kCcdPasses; ++pass) {
-      for (int i = 0; i < sb.size(); ++i) {
+      for (int i = 0; i < n_sb; ++i) {
+        if (!involved[static_cast<std::size_t>(i)]) continue;
         btSoftBody* p = sb[i];
-        if (!p->isActive()) continue;
         p->m_faceNodeContactsCCD.clear();
         for (int n = 0; n < p->m_nodes.size(); ++n) p->m_nodes[n].m_q = p->m_nodes[n].m_x + h * p->m_nodes[n].m_v;
         for (int f = 0; f < p->m_faces.size(); ++f) {
@@ -267,15 +368,12 @@ class PedDeformableWorld final : public btDeformableMultiBodyDynamicsWorld {
         }
       }
       int found = 0;
-      for (int i = 0; i < sb.size(); ++i)
-        for (int j = i + 1; j < sb.size(); ++j)
-          if (sb[i]->isActive() && sb[j]->isActive() && hooks_->soft_pair_collides(i, j))
-            sb[i]->geometricCollisionHandler(sb[j]);
-      for (int i = 0; i < sb.size(); ++i)
-        if (sb[i]->isActive()) found += sb[i]->m_faceNodeContactsCCD.size();
+      for (const auto& [i, j] : pairs) sb[i]->geometricCollisionHandler(sb[j]);
+      for (int i = 0; i < n_sb; ++i)
+        if (involved[static_cast<std::size_t>(i)]) found += sb[i]->m_faceNodeContactsCCD.size();
       if (found == 0) break;
-      for (int i = 0; i < sb.size(); ++i)
-        if (sb[i]->isActive()) sb[i]->applyRepulsionForce(h, false);
+      for (int i = 0; i < n_sb; ++i)
+        if (involved[static_cast<std::size_t>(i)]) sb[i]->applyRepulsionForce(h, false);
     }
   }
 
@@ -696,6 +794,7 @@ class BulletWorld final : public World, private StepHooks {
   }
 
   void do_add_soft_body(SoftBodyId id, const SoftBodyDesc& d) override {
+    face_trees_dirty_ = true;
     if (!deformable_world_)
       throw InputError(fmt::format("soft body '{}': the bullet backend needs simulation.bullet_deformable_world "
                                    "= true for soft bodies",
@@ -731,18 +830,10 @@ class BulletWorld final : public World, private StepHooks {
     deformable_world_->addSoftBody(r.psb, static_cast<int>(d.filter.group), static_cast<int>(d.filter.mask));
     deformable_world_->addForce(r.psb, soft_gravity_.get());
     r.material = std::make_unique<NeoHookeanForce>(d.material, kMaterialForceType + id.value);
+    if (!d.tet_material.empty()) r.material->set_per_tet(d.materials, d.tet_material);
     r.nodal = std::make_unique<NodalLoadForce>(kNodalForceType + id.value);
     deformable_world_->addForce(r.psb, r.material.get());
-    {
-      btSoftBody::TetraScratch rest;
-      rest.m_F.setIdentity();
-      rest.m_cofF.setIdentity();
-      rest.m_J = 1;
-      rest.m_trace = 3;
-      double volume = 0;
-      for (int t = 0; t < r.psb->m_tetras.size(); ++t) volume += r.psb->m_tetras[t].m_element_measure;
-      r.rest_energy = r.material->elasticEnergyDensity(rest) * volume;
-    }
+    r.rest_energy = r.material->rest_energy(r.psb);
     deformable_world_->addForce(r.psb, r.nodal.get());
     std::set<int> anchor_bodies;
     for (const auto& a : d.anchors) {
@@ -770,10 +861,35 @@ class BulletWorld final : public World, private StepHooks {
     soft_[a.value].no_collision_soft.insert(b.value);
     soft_[b.value].no_collision_soft.insert(a.value);
     excluded_soft_pairs_ = true;
+    face_trees_dirty_ = true;
+  }
+
+  /// Face trees only where soft-soft contact is possible: they serve soft-soft (node-face) contact only
+  /// (soft-rigid contact is by nodes), and a soft body that may collide with no other soft body drops its tree
+  /// (rebuilt if a partner appears), so neither Bullet's per-step refit nor the CCD stage touches it.
+  void update_face_trees() {
+    if (!face_trees_dirty_) return;
+    face_trees_dirty_ = false;
+    const btSoftBodyArray& sb = deformable_world_->getSoftBodyArray();
+    for (int i = 0; i < sb.size(); ++i) {
+      bool partner = false;
+      for (int j = 0; j < sb.size() && !partner; ++j) partner = j != i && soft_pair_collides(i, j);
+      btSoftBody* p = sb[i];
+      const bool has_tree = p->m_fdbvt.m_root != nullptr;
+      if (partner && !has_tree) {
+        p->initializeFaceTree();
+      } else if (!partner && has_tree) {
+        p->m_fdbvt.clear();
+        delete p->m_fdbvnt;
+        p->m_fdbvnt = nullptr;
+        for (int f = 0; f < p->m_faces.size(); ++f) p->m_faces[f].m_leaf = nullptr;
+      }
+    }
   }
 
   // ---- StepHooks
   void before_rigid_integration() override {
+    update_face_trees();
     start_velocity_.resize(bodies_.size());
     for (size_t i = 0; i < bodies_.size(); ++i) {
       start_velocity_[i].v = bodies_[i].rb->getLinearVelocity();
@@ -990,6 +1106,7 @@ class BulletWorld final : public World, private StepHooks {
   std::vector<SoftRec> soft_;
   std::unique_ptr<btDeformableGravityForce> soft_gravity_;  // one force object for every soft body
   bool excluded_soft_pairs_ = false;
+  bool face_trees_dirty_ = true;  // soft bodies or soft-soft exclusions changed (update_face_trees)
   std::vector<StartVelocity> start_velocity_;  // deformable world: per body, see LimitedJoint
 };
 

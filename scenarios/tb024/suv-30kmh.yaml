@@ -6,6 +6,10 @@ body:
   model: am50
   posture: tb024_midstance
   struck_side: right
+  # The rigid body for now: with the soft leg muscles (the bullet default) an element of the struck leg inverts
+  # within 45 ms of the bumper contact (the vehicle loads the rigid leg shapes, not the soft nodes; issue 6 note).
+  # Try them with --set body.soft_muscles=true.
+  soft_muscles: false
 vehicle:
   type: suv
   speed_kmh: 30

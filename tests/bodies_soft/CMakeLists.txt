@@ -12,3 +12,5 @@ ped_add_test(NAME bodies_soft_stability_test SOURCES stability_test.cpp LIBS ped
 ped_add_test(NAME bodies_soft_osim_rajagopal_test SOURCES osim_rajagopal_test.cpp LIBS ped::soft_muscles
              LABELS validation)
 ped_add_test(NAME bodies_soft_muscle_set_test SOURCES muscle_set_test.cpp LIBS ped::soft_muscles LABELS validation)
+ped_add_test(NAME bodies_soft_body_muscles_test SOURCES body_muscles_test.cpp LIBS ped::soft_muscles ped::engine
+             LABELS validation)

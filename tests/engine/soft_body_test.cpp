@@ -185,6 +185,85 @@ TEST(SoftBodyQueries, ElasticEnergyIsTheStableNeoHookeanEnergyOfTheDeformation) 
   EXPECT_NEAR(w->soft_elastic_energy(id), linear, 1e-3 * linear);
 }
 
+// Per-tetrahedron materials (SoftBodyDesc::materials / tet_material, a muscle's tendon / transition / belly):
+// the elastic energy is the sum of each tetrahedron's own Stable Neo-Hookean energy, the stable step is set by the
+// stiffest material's elements, and a body whose tetrahedra all carry the same material moves bit for bit like the
+// single-material body (the per-tetrahedron force loop is Bullet's).
+TEST(SoftBodyMaterials, PerTetrahedronMaterialsGiveEachElementItsOwnLaw) {
+  const NeoHookeanMaterial soft = material_from(50e3, 0.45), stiff = material_from(500e3, 0.45);
+  Block b = make_block("two_zone", Vec3::Zero(), Vec3(0.02, 0.01, 0.01), 2, 1, 1, 1060);
+  SoftBodyDesc& d = b.desc;
+  d.material = soft;
+  d.materials = {soft, stiff};
+  for (const auto& t : d.tets) {
+    const double cx = 0.25 * (d.nodes[t[0]].x() + d.nodes[t[1]].x() + d.nodes[t[2]].x() + d.nodes[t[3]].x());
+    d.tet_material.push_back(cx < 0.01 ? 0 : 1);
+  }
+  // stable step: that of the stiff half (same elements)
+  SoftBodyDesc all_stiff = d;
+  all_stiff.tet_material.assign(d.tets.size(), 1);
+  EXPECT_DOUBLE_EQ(estimate_soft_stable_dt(d).h_crit, estimate_soft_stable_dt(all_stiff).h_crit);
+  SoftBodyDesc all_soft = d;
+  all_soft.tet_material.assign(d.tets.size(), 0);
+  EXPECT_NEAR(estimate_soft_stable_dt(all_soft).h_crit / estimate_soft_stable_dt(d).h_crit, std::sqrt(10.0), 1e-9);
+
+  auto w = make_world(soft_settings(1e-5, Vec3::Zero()));
+  const SoftBodyId id = w->add_soft_body(d);
+  Mat3 F;
+  F << 1.08, 0.03, 0.00,  //
+      0.01, 0.97, 0.02,   //
+      0.00, -0.02, 0.98;
+  WorldState s = w->state();
+  for (std::size_t i = 0; i < d.nodes.size(); ++i) s.soft_bodies[0].positions[i] = F * d.nodes[i];
+  w->set_state(s);
+  const double V = 0.02 * 0.01 * 0.01;
+  const double expected = 0.5 * V * (stable_nh_density(soft, F) + stable_nh_density(stiff, F));
+  EXPECT_NEAR(w->soft_elastic_energy(id), expected, 1e-9 * expected);
+}
+
+TEST(SoftBodyMaterials, UniformPerTetrahedronMaterialMovesExactlyLikeTheSingleMaterial) {
+  const auto run = [](bool per_tet) {
+    auto w = make_world(soft_settings(1e-4));
+    w->add_ground();
+    Block b = make_block("block", Vec3(0, 0, 0.005), Vec3(0.04, 0.02, 0.02), 4, 2, 2, 1060);
+    b.desc.material = material_from(50e3, 0.45);
+    if (per_tet) {
+      b.desc.materials = {material_from(1e6, 0.3), b.desc.material};
+      b.desc.tet_material.assign(b.desc.tets.size(), 1);
+    }
+    const SoftBodyId id = w->add_soft_body(b.desc);
+    for (int i = 0; i < 200; ++i) w->step();
+    return w->node_positions(id);
+  };
+  const auto a = run(false), p = run(true);
+  ASSERT_EQ(a.size(), p.size());
+  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i], p[i]) << "node " << i;
+}
+
+TEST(SoftBodyMaterials, BadPerTetrahedronMaterialsAreRefusedWithTheirName) {
+  Block b = make_block("belly", Vec3::Zero(), Vec3(0.01, 0.01, 0.01), 1, 1, 1, 1060);
+  b.desc.material = material_from(50e3, 0.45);
+  const auto msg = [&](SoftBodyDesc d) {
+    try {
+      validate_soft_body(d);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  SoftBodyDesc d = b.desc;
+  d.materials = {d.material};
+  d.tet_material = {0, 0};
+  EXPECT_THAT(msg(d), HasSubstr("soft body 'belly': tet_material must have one material index per tetrahedron (6), got 2"));
+  d.tet_material.assign(6, 0);
+  d.tet_material[3] = 2;
+  EXPECT_THAT(msg(d), HasSubstr("soft body 'belly': tetrahedron 3 has material index 2, which does not exist (1 materials)"));
+  d.tet_material[3] = 0;
+  d.materials[0].damping = 0.01;
+  EXPECT_THAT(msg(d), HasSubstr("materials[0].damping"));
+  EXPECT_THAT(msg(d), HasSubstr("per-tetrahedron materials are undamped"));
+}
+
 TEST(SoftBodyLoads, GravityActsOnceOnSoftBodies) {
   const Vec3 g(0, 0, -9.80665);
   auto w = make_world(soft_settings(1e-4, g));

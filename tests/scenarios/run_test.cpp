@@ -9,6 +9,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
+#include <iterator>
 
 #include "engine/core/csv.h"
 #include "engine/core/error.h"
@@ -49,17 +51,19 @@ Ran run(const std::string& file, const std::vector<std::string>& set, const std:
 
 }  // namespace
 
-// Issue "engine and body": `pedimpact run scenarios/standing.yaml` terminates normally on both backends and writes
-// trajectories.csv, joints.csv, timeseries.csv and summary.json; the body stays upright (posture holding, the
-// scenario's stand-in for muscle tone): head COG height change < 10 mm over 0.5 s.
+// Issue "engine and body": `pedimpact run scenarios/standing.yaml` terminates normally on both backends with the
+// rigid body and writes trajectories.csv, joints.csv, timeseries.csv and summary.json; the body stays upright
+// (posture holding, the scenario's stand-in for muscle tone): head COG height change < 10 mm over 0.5 s.
 class StandingRun : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(StandingRun, TerminatesNormallyAndWritesTheFiles) {
-  const auto r = run("standing.yaml", {"simulation.backend=" + GetParam(), "simulation.duration_s=0.5"}, "stand_" + GetParam());
+  const auto r = run("standing.yaml", {"simulation.backend=" + GetParam(), "simulation.duration_s=0.5", "body.soft_muscles=false"},
+                     "stand_" + GetParam());
   ASSERT_TRUE(r.ok) << r.summary.dump(2);
   EXPECT_EQ(r.summary["status"], "normal termination");
   EXPECT_EQ(r.summary["backend"], GetParam());
   EXPECT_EQ(r.summary["steps"], 5000);
+  EXPECT_EQ(r.summary["soft_muscles"], false);
   EXPECT_NEAR(r.summary["body_mass_kg"].get<double>(), 77.0, 0.77);
   for (const char* f : {"trajectories.csv", "joints.csv", "timeseries.csv", "run.log"}) EXPECT_TRUE(fs::exists(r.dir / f)) << f;
   const auto traj = ped::csv::read((r.dir / "trajectories.csv").string());
@@ -72,9 +76,84 @@ TEST_P(StandingRun, TerminatesNormallyAndWritesTheFiles) {
   const auto ts = ped::csv::read((r.dir / "timeseries.csv").string());
   EXPECT_TRUE(ts.has("femur_mid_r_My_Nm"));
   EXPECT_TRUE(ts.has("energy_error_J"));
+  EXPECT_TRUE(ts.has("com_z_m"));
   fs::remove_all(r.dir);
 }
 INSTANTIATE_TEST_SUITE_P(Backends, StandingRun, ::testing::Values("bullet", "ode"));
+
+// Issue "soft 3D muscle volumes": the full body with the soft leg muscles (the default on bullet) stands quietly
+// for 1 s: it terminates normally, stays upright (whole-body COM, soft nodes included, moves < 10 mm), no
+// tetrahedron inverts (smallest volume ratio J > 0.5) and the anchors hold (largest anchor error < 0.5 mm, the
+// issue's bound for the single-muscle check); the body mass stays 77 kg +- 1 % with the soft mass out of the bones.
+TEST(StandingRunSoft, FullBodyWithSoftLegMusclesStandsOneSecond) {
+  const auto r = run("standing.yaml", {"simulation.duration_s=1.0", "output.sample_rate_hz=1000"}, "stand_soft");
+  ASSERT_TRUE(r.ok) << r.summary.dump(2);
+  const auto& s = r.summary;
+  EXPECT_EQ(s["soft_muscles"], true);
+  EXPECT_EQ(s["soft_bodies"], 20);
+  EXPECT_GT(s["soft_nodes"].get<int>(), 1000);
+  EXPECT_GT(s["soft_tets"].get<int>(), 3000);
+  EXPECT_NEAR(s["body_mass_kg"].get<double>(), 77.0, 0.77);
+  EXPECT_GT(s["soft_mass_kg"].get<double>(), 5.0);
+  EXPECT_GT(s["soft_min_volume_ratio"].get<double>(), 0.5);
+  EXPECT_LT(s["soft_anchor_error_max_m"].get<double>(), 0.5e-3);
+  const auto ts = ped::csv::read((r.dir / "timeseries.csv").string());
+  double drift = 0.0;
+  const auto &cx = ts.column("com_x_m"), &cy = ts.column("com_y_m"), &cz = ts.column("com_z_m");
+  for (std::size_t i = 0; i < ts.rows(); ++i)
+    drift = std::max(drift, std::sqrt(std::pow(cx[i] - cx[0], 2) + std::pow(cy[i] - cy[0], 2) + std::pow(cz[i] - cz[0], 2)));
+  EXPECT_LT(drift, 0.010) << "COM drift " << drift << " m";
+  EXPECT_GT(cz.front(), 0.9);
+  RecordProperty("com_drift_max_m", std::to_string(drift));
+  RecordProperty("soft_min_volume_ratio", std::to_string(s["soft_min_volume_ratio"].get<double>()));
+  RecordProperty("soft_anchor_error_max_m", std::to_string(s["soft_anchor_error_max_m"].get<double>()));
+  std::cout << "soft standing 1 s: COM drift " << drift * 1e3 << " mm, min J " << s["soft_min_volume_ratio"]
+            << ", anchor error max " << s["soft_anchor_error_max_m"] << " m, wall " << s["wall_time_s"] << " s\n";
+  fs::remove_all(r.dir);
+}
+
+// `output.vtk: true` writes the ParaView series of a run: vtk/series.pvd listing bones and muscles per frame; the
+// files read back with meshio (Debian python3-meshio): the soft volumes with every node and tetrahedron, and the
+// volume ratio J of each tetrahedron.
+TEST(StandingRunSoft, VtkSeriesOpensWithMeshio) {
+  const auto r = run("standing.yaml", {"simulation.duration_s=0.003", "output.vtk=true", "output.vtk_sample_rate_hz=1000"},
+                     "stand_vtk");
+  ASSERT_TRUE(r.ok) << r.summary.dump(2);
+  EXPECT_EQ(r.summary["vtk"]["frames"], 4);
+  std::ifstream pvd(r.dir / "vtk" / "series.pvd");
+  const std::string text((std::istreambuf_iterator<char>(pvd)), std::istreambuf_iterator<char>());
+  EXPECT_THAT(text, HasSubstr("<VTKFile type=\"Collection\""));
+  EXPECT_THAT(text, HasSubstr("file=\"muscles_000003.vtu\""));
+  EXPECT_THAT(text, HasSubstr("file=\"bones_000003.vtu\""));
+  const int nodes = r.summary["soft_nodes"], tets = r.summary["soft_tets"];
+  const std::string script = fmt::format(
+      "import meshio, sys\nm = meshio.read('{}')\nc = dict((b.type, len(b.data)) for b in m.cells)\n"
+      "j = m.cell_data['volume_ratio_J'][0]\n"
+      "ok = len(m.points) == {} and c.get('tetra') == {} and 0.9 < j.min() <= j.max() < 1.1\n"
+      "print('meshio:', len(m.points), 'points', c, 'J', j.min(), j.max())\nsys.exit(0 if ok else 1)\n",
+      (r.dir / "vtk" / "muscles_000003.vtu").string(), nodes, tets);
+  const fs::path py = r.dir / "check.py";
+  std::ofstream(py) << script;
+  int rc = -1;
+  for (const char* interp : {"python3", "/usr/bin/python3"}) {
+    if (std::system(fmt::format("{} -c 'import meshio' >/dev/null 2>&1", interp).c_str()) != 0) continue;
+    rc = std::system(fmt::format("{} {}", interp, py.string()).c_str());
+    break;
+  }
+  if (rc == -1) GTEST_SKIP() << "python3 with meshio (Debian python3-meshio, installed by apps/quickstart.sh) is missing";
+  EXPECT_EQ(rc, 0) << "meshio did not read back the muscles frame as written";
+  fs::remove_all(r.dir);
+}
+
+// The same scenario with soft muscles on the ode backend is refused before anything runs (the CLI: exit 2).
+TEST(StandingRunSoft, SoftMusclesOnOdeIsAnInputError) {
+  try {
+    run("standing.yaml", {"simulation.backend=ode", "body.soft_muscles=true"}, "stand_soft_ode");
+    FAIL() << "expected an InputError";
+  } catch (const ped::InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("body.soft_muscles: true needs simulation.backend: bullet"));
+  }
+}
 
 // Issue "vehicles and the impact scenario", plausibility of the shipped FCR 40 km/h passive run. Reference:
 // tb024-and-pedestrian-data.md §2.5 (AM50 models on a family car: head impact time roughly 120-150 ms at 40 km/h;
@@ -82,7 +161,7 @@ INSTANTIATE_TEST_SUITE_P(Backends, StandingRun, ::testing::Values("bullet", "ode
 // bonnet or the windscreen after the body wraps onto the bonnet (head contact behind the bonnet leading edge).
 // Bullet vs ODE: head impact time within 5 % and the head trajectory (vehicle frame) within 50 mm up to impact.
 TEST(ImpactRun, Fcr40PassiveIsPlausibleAndAgreesOnBothEngines) {
-  const std::vector<std::string> common{"vehicle.speed_kmh=40", "output.sample_rate_hz=1000"};
+  const std::vector<std::string> common{"vehicle.speed_kmh=40", "output.sample_rate_hz=1000", "body.soft_muscles=false"};
   auto set_b = common, set_o = common;
   set_b.push_back("simulation.backend=bullet");
   set_o.push_back("simulation.backend=ode");

@@ -59,7 +59,10 @@ TEST_F(ScenarioLoader, DefaultsAndUnitConversion) {
   EXPECT_EQ(s.name, "paper");
   EXPECT_EQ(s.body.model, "am50");
   EXPECT_TRUE(s.body.struck_right);
-  EXPECT_FALSE(s.body.soft_muscles);
+  EXPECT_TRUE(s.body.soft_muscles);  // the default on bullet (issue 5)
+  EXPECT_FALSE(s.body.muscle_mesh.elements_per_length.has_value());  // the muscle library's default
+  EXPECT_FALSE(s.output.vtk);
+  EXPECT_DOUBLE_EQ(s.output.vtk_sample_rate_hz, 200.0);
   ASSERT_TRUE(s.vehicle.has_value());
   EXPECT_NEAR(s.vehicle->speed_mps, 20.0 / 3.6, 1e-12);
   EXPECT_DOUBLE_EQ(s.simulation.dt_s, 1e-4);
@@ -73,6 +76,7 @@ TEST_F(ScenarioLoader, OverridesChangeSpeedBackendAndSide) {
                                 dir_.string());
   EXPECT_NEAR(s.vehicle->speed_mps, 40.0 / 3.6, 1e-12);
   EXPECT_EQ(s.simulation.backend, ped::engine::Backend::ode);
+  EXPECT_FALSE(s.body.soft_muscles);  // the default on ode: rigid bones only
   EXPECT_FALSE(s.body.struck_right);
   EXPECT_THAT(s.resolved_yaml, HasSubstr("speed_kmh: 40"));
 }
@@ -111,7 +115,22 @@ TEST_F(ScenarioLoader, MissingRequiredVehicleKeys) {
 TEST_F(ScenarioLoader, SoftMusclesOnOdeIsRefusedClearly) {
   const auto msg = error_of(kPaper, {"simulation.backend=ode", "body.soft_muscles=true"});
   EXPECT_THAT(msg, HasSubstr("--set body.soft_muscles=true: body.soft_muscles: true needs simulation.backend: bullet "
-                             "(the ode backend has rigid bones only)"));
+                             "(the ode backend has rigid bones only; use false on ode)"));
+}
+
+TEST_F(ScenarioLoader, MuscleMeshAndVtkKeys) {
+  const auto s = parse_scenario(kPaper, "s.yaml",
+                                {"body.muscle_mesh.elements_per_length=20", "body.muscle_mesh.cross_section_cells=4",
+                                 "output.vtk=true", "output.vtk_sample_rate_hz=500"},
+                                dir_.string());
+  EXPECT_EQ(s.body.muscle_mesh.elements_per_length.value_or(0), 20);
+  EXPECT_EQ(s.body.muscle_mesh.cross_section_cells.value_or(0), 4);
+  EXPECT_TRUE(s.output.vtk);
+  EXPECT_DOUBLE_EQ(s.output.vtk_sample_rate_hz, 500.0);
+  EXPECT_THAT(error_of(kPaper, {"body.muscle_mesh.cross_section_cells=0"}),
+              HasSubstr("body.muscle_mesh.cross_section_cells: expected a whole number in [1, 20], found 0"));
+  EXPECT_THAT(error_of(kPaper, {"output.vtk_sample_rate_hz=20000"}),
+              HasSubstr("output.vtk_sample_rate_hz: must be <= 1/simulation.dt_s (10000 Hz), found 20000 Hz"));
 }
 
 TEST_F(ScenarioLoader, CrossFieldChecks) {

@@ -1,0 +1,219 @@
+#include "bodies/soft/body_muscles.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "bodies/soft/stability.h"
+#include "engine/core/error.h"
+
+namespace ped::bodies::soft {
+
+namespace {
+
+double point_segment_distance(const Vec3& x, const Vec3& a, const Vec3& b) {
+  const Vec3 d = b - a;
+  const double l2 = d.squaredNorm();
+  const double s = l2 > 0.0 ? std::clamp((x - a).dot(d) / l2, 0.0, 1.0) : 0.0;
+  return (x - (a + s * d)).norm();
+}
+
+const Segment& seg(const BodyModel& m, const std::string& name) { return m.segment(name); }
+
+/// Reference position (body-model frame) of a segment's frame origin.
+Vec3 origin_ref(const BodyModel& m, const std::string& name) { return seg(m, name).reference.p; }
+
+/// The segment an AM50 frame rides on, and the frame's reference pose.
+struct FrameCarrier {
+  int segment = -1;
+  bodies::Pose reference;  // body-model convention
+};
+
+FrameCarrier carrier(const BodyModel& m, const std::string& frame) {
+  FrameCarrier c;
+  if (frame == "pelvis") {
+    c.segment = m.root;
+    c.reference = bodies::Pose{0.5 * (origin_ref(m, "femur_r_1") + origin_ref(m, "femur_l_1")), Quat::Identity()};
+    return c;
+  }
+  // flexible bones: the first (proximal) piece carries the bone frame (origin at the proximal joint centre)
+  const int first_piece = m.segment_index(frame + "_1");
+  c.segment = first_piece >= 0 && m.segments[static_cast<std::size_t>(first_piece)].bone == frame
+                  ? first_piece
+                  : m.segment_index(frame);
+  check(c.segment >= 0, "body model '{}': no segment carries the AM50 frame '{}' (expected '{}_1' or '{}')", m.name,
+        frame, frame, frame);
+  const Segment& g = m.segments[static_cast<std::size_t>(c.segment)];
+  c.reference = g.reference;
+  // the patella segment is hinged at the knee joint centre; the OpenSim patella frame is the patella itself
+  if (g.anatomical == "patella") c.reference.p = g.reference.apply(g.com);
+  return c;
+}
+
+const std::vector<std::string>& frame_names() {
+  static const std::vector<std::string> names{"pelvis",    "femur_r", "patella_r", "tibia_r", "foot_r",
+                                              "femur_l",   "patella_l", "tibia_l", "foot_l"};
+  return names;
+}
+
+}  // namespace
+
+Am50Reference am50_reference(const BodyModel& m) {
+  Am50Reference ref;
+  for (const auto& f : frame_names()) ref.frames[f] = to_engine_pose(carrier(m, f).reference);
+  const Vec3 hjc_r = origin_ref(m, "femur_r_1"), hjc_l = origin_ref(m, "femur_l_1");
+  ref.lengths["hip_width"] = (hjc_r - hjc_l).norm();
+  ref.lengths["thigh_length"] = (origin_ref(m, "tibia_r_1") - hjc_r).norm();
+  ref.lengths["shank_length"] = (origin_ref(m, "foot_r") - origin_ref(m, "tibia_r_1")).norm();
+  const Segment& foot_r = seg(m, "foot_r");
+  ref.lengths["foot_length"] = (foot_r.axis_to - foot_r.axis_from).norm();
+  for (const char* s : {"_r", "_l"}) {
+    const std::string sx = s;
+    const Vec3 hjc = origin_ref(m, "femur" + sx + "_1"), kjc = origin_ref(m, "tibia" + sx + "_1");
+    const Segment& foot = seg(m, "foot" + sx);
+    const Vec3 ajc = foot.reference.p;
+    ref.axes["femur" + sx] = {hjc, kjc};
+    ref.axes["tibia" + sx] = {kjc, ajc};
+    ref.axes["foot" + sx] = {foot.reference.apply(foot.axis_from), foot.reference.apply(foot.axis_to)};
+  }
+  ref.axes["pelvis"] = {hjc_r, hjc_l};
+  return ref;
+}
+
+FramePoses frame_poses(const BodyModel& m, const std::vector<bodies::Pose>& poses) {
+  check(poses.size() == m.segments.size(), "frame_poses: body model '{}' has {} segments, got {} poses", m.name,
+        m.segments.size(), poses.size());
+  FramePoses out;
+  for (const auto& f : frame_names()) {
+    const FrameCarrier c = carrier(m, f);
+    const Segment& g = m.segments[static_cast<std::size_t>(c.segment)];
+    out[f] = to_engine_pose(poses[static_cast<std::size_t>(c.segment)] * (g.reference.inverse() * c.reference));
+  }
+  return out;
+}
+
+std::vector<int> frame_segments(const BodyModel& m, const std::string& frame) {
+  std::vector<int> out;
+  for (std::size_t i = 0; i < m.segments.size(); ++i)
+    if (m.segments[i].bone == frame) out.push_back(static_cast<int>(i));
+  if (out.empty()) {
+    const int i = frame == "pelvis" ? m.root : m.segment_index(frame);
+    if (i >= 0) out.push_back(i);
+  }
+  check(!out.empty(), "body model '{}': no segment for the AM50 frame '{}'", m.name, frame);
+  return out;
+}
+
+int SoftLegPlan::substeps(double dt) const { return substeps_for(dt, h_stable); }
+
+SoftLegPlan plan_soft_legs(const MuscleLibrary& lib, const BodyModel& model, const std::vector<bodies::Pose>& poses,
+                           const MeshSettings& mesh, const SoftLegOptions& options) {
+  SoftLegPlan plan;
+  const Am50Reference ref = am50_reference(model);
+  plan.legs = build_leg_muscles(lib, ref, frame_poses(model, poses), mesh, options.sides);
+  plan.mass = mass_report(plan.legs.volumes);
+
+  // Soft mass out of the bones.
+  plan.model = model;
+  plan.segment_soft_mass.assign(model.segments.size(), 0.0);
+  for (const auto& [frame, soft] : plan.mass.by_frame) {
+    auto segs = frame_segments(model, frame);
+    // A flexible bone's end pieces (at the joints) keep their mass: the soft mass is that of the bellies, which
+    // lie along the shaft (the ends carry tendons), and the short end pieces set the explicit stability of the
+    // joint laws and posture holding (bodies/assemble.h); the interior pieces take it in proportion to their mass.
+    if (segs.size() >= 3) segs = std::vector<int>(segs.begin() + 1, segs.end() - 1);
+    double carrier_mass = 0.0;
+    for (int i : segs) carrier_mass += model.segments[static_cast<std::size_t>(i)].mass;
+    const double keep = 1.0 - soft / carrier_mass;
+    check(keep >= options.min_remaining_fraction,
+          "body model '{}': the soft muscles attributed to '{}' weigh {:.3f} kg of its {:.3f} kg; at least {:g} of the "
+          "mass must stay in the bones (coarser attribution or fewer muscles?)",
+          model.name, frame, soft, carrier_mass, options.min_remaining_fraction);
+    for (int i : segs) {
+      Segment& g = plan.model.segments[static_cast<std::size_t>(i)];
+      plan.segment_soft_mass[static_cast<std::size_t>(i)] += g.mass * (1.0 - keep);
+      g.mass *= keep;
+      g.inertia *= keep;
+    }
+  }
+
+  // Engine descriptions (anchors come with the assembled bodies) and the stable sub-step.
+  SoftBodyOptions so;
+  so.surface = options.surface;
+  for (const MuscleVolume& v : plan.legs.volumes) {
+    SoftMuscleBody b = to_soft_body(v, carrier_materials(v, lib.materials), so);
+    const engine::SoftStableStep st = engine::estimate_soft_stable_dt(b.desc);
+    if (st.h_crit < plan.h_stable) {
+      plan.h_stable = st.h_crit;
+      plan.h_stable_body = v.name;
+    }
+    plan.bodies.push_back(std::move(b));
+  }
+  return plan;
+}
+
+SoftLegs add_soft_legs(engine::World& world, const AssembledBody& body, const SoftLegPlan& plan,
+                       const SoftLegOptions& options) {
+  const BodyModel& m = body.model;
+  check(m.segments.size() == plan.model.segments.size() && body.bodies.size() == m.segments.size(),
+        "add_soft_legs: the assembled body '{}' is not the planned model ({} vs {} segments)", m.name,
+        m.segments.size(), plan.model.segments.size());
+  for (std::size_t i = 0; i < m.segments.size(); ++i)
+    check(std::abs(m.segments[i].mass - plan.model.segments[i].mass) <= 1e-12 * (1.0 + plan.model.segments[i].mass),
+          "add_soft_legs: segment '{}' has {:g} kg, the plan {:g} kg: assemble plan.model", m.segments[i].name,
+          m.segments[i].mass, plan.model.segments[i].mass);
+  const std::vector<bodies::Pose> poses = segment_poses(world, body);
+  const auto pick = [&](const NodeSet& set, int node, const Vec3& x) {
+    const auto segs = frame_segments(m, set.frame);
+    int best = segs.front();
+    double dmin = std::numeric_limits<double>::infinity();
+    for (int i : segs) {
+      const Segment& g = m.segments[static_cast<std::size_t>(i)];
+      const bodies::Pose& X = poses[static_cast<std::size_t>(i)];
+      const double d = point_segment_distance(x, X.apply(g.axis_from), X.apply(g.axis_to));
+      if (d < dmin) {
+        dmin = d;
+        best = i;
+      }
+    }
+    (void)node;
+    return body.bodies[static_cast<std::size_t>(best)];
+  };
+  SoftLegs out;
+  for (std::size_t k = 0; k < plan.bodies.size(); ++k) {
+    const MuscleVolume& v = plan.legs.volumes[k];
+    engine::SoftBodyDesc d = plan.bodies[k].desc;
+    d.anchors.clear();
+    for (const NodeSet* set : {&plan.bodies[k].origin, &plan.bodies[k].insertion})
+      for (std::size_t i = 0; i < set->nodes.size(); ++i)
+        d.anchors.push_back({set->nodes[i], pick(*set, set->nodes[i], set->positions[i])});
+    // the collision group of the muscle's leg (the filter of its femur's first piece)
+    const int femur = m.segment_index(std::string("femur_") + v.side + "_1");
+    check(femur >= 0, "add_soft_legs: body model '{}' has no segment 'femur_{}_1'", m.name, v.side);
+    d.filter = world.body_desc(body.bodies[static_cast<std::size_t>(femur)]).filter;
+    d.surface = options.surface;
+    out.ids.push_back(world.add_soft_body(d));
+    out.names.push_back(d.name);
+    out.nodes += d.nodes.size();
+    out.tets += d.tets.size();
+    out.anchors += d.anchors.size();
+  }
+  if (!options.soft_soft_between_legs)
+    for (std::size_t a = 0; a < out.ids.size(); ++a)
+      for (std::size_t b = a + 1; b < out.ids.size(); ++b)
+        if (plan.legs.volumes[a].side != plan.legs.volumes[b].side) world.exclude_collision(out.ids[a], out.ids[b]);
+  return out;
+}
+
+double soft_anchor_error_max(const engine::World& world, const SoftLegs& legs) {
+  double e = 0.0;
+  for (auto id : legs.ids) e = std::max(e, world.soft_anchor_error_max(id));
+  return e;
+}
+
+double soft_min_volume_ratio(const engine::World& world, const SoftLegs& legs) {
+  double j = std::numeric_limits<double>::infinity();
+  for (auto id : legs.ids) j = std::min(j, world.soft_min_volume_ratio(id));
+  return j;
+}
+
+}  // namespace ped::bodies::soft

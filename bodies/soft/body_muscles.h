@@ -1,0 +1,92 @@
+// The soft leg-muscle volumes in the assembled AM50 body (issue 5): the volumes built in the posture of t = 0,
+// their mass taken out of the bone pieces they are attributed to, and the soft bodies added to the world with
+// their anchors on the nearest bone pieces.
+//
+// Two phases, because the sub-step of the world depends on the soft bodies and the bone masses on the soft mass:
+//   1. plan_soft_legs(lib, model, poses, mesh): volumes, engine descriptions (without anchors), the stable
+//      sub-step, and the body model with the soft mass removed from the bones (77 kg in total is kept);
+//   2. assemble the planned model (bodies::assemble), then add_soft_legs(world, body, plan): anchors on the
+//      assembled bone pieces, collision filters, add_soft_body().
+//
+// Mass: MuscleVolume::mass_by_frame (each tetrahedron to the AM50 frame with the nearest bone axis) is taken
+// out of the segments of that frame (a flexible bone: its interior pieces, in proportion to their masses: the
+// bellies lie along the shaft, and the short end pieces at the joints keep the mass that the explicit stability
+// of the joint laws needs); inertias are scaled with the mass (same COM, same radii).
+// Collision: a leg's soft bodies take that leg's collision group bit (bodies/assemble.h): they collide with
+// the ground, the vehicle and every segment and soft body outside their own leg that the leg's group may
+// collide with (body.yaml self_collision: the other leg, the arm of that side), and never with their own leg's
+// bones or muscles (the volumes follow the lines of action and overlap each other and the bone shapes); with
+// the other leg's muscles only if SoftLegOptions::soft_soft_between_legs.
+#pragma once
+
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "bodies/assemble.h"
+#include "bodies/model.h"
+#include "bodies/soft/muscle_set.h"
+#include "bodies/soft/soft_body.h"
+#include "engine/api/world.h"
+
+namespace ped::bodies::soft {
+
+/// The AM50 reference of the OpenSim mapping taken from a body model: frames pelvis (mid hip joint centres),
+/// femur_s (hip joint centre), patella_s (patella segment), tibia_s (knee joint centre), foot_s (ankle joint
+/// centre); lengths hip_width, thigh_length, shank_length, foot_length; bone axes for the mass attribution.
+Am50Reference am50_reference(const BodyModel& model);
+
+/// Poses in W of the AM50 frames for segment poses of the model (body-model convention, e.g. solve_posture()).
+FramePoses frame_poses(const BodyModel& model, const std::vector<bodies::Pose>& poses);
+
+/// Segment indices that carry an AM50 frame's soft mass (the pieces of a flexible bone, or the segment of
+/// that name). Throws InputError if none.
+std::vector<int> frame_segments(const BodyModel& model, const std::string& frame);
+
+struct SoftLegPlan {
+  LegMuscles legs;
+  MassReport mass;
+  std::vector<SoftMuscleBody> bodies;      ///< per volume, descriptions without anchors
+  std::vector<double> segment_soft_mass;   ///< per segment of `model` [kg]
+  BodyModel model;                         ///< the input model with the soft mass taken out of the bones
+  double h_stable = std::numeric_limits<double>::infinity();  ///< smallest stable sub-step of all bodies [s]
+  std::string h_stable_body;               ///< the soft body that sets it
+  /// Sub-steps needed for a step dt [s] (>= 1).
+  int substeps(double dt) const;
+};
+
+struct SoftLegOptions {
+  std::string sides = "rl";         ///< legs with soft muscles ("r", "l" or "rl")
+  /// Friction coefficient of the muscle surface (pair value = product with the partner's) [-].
+  engine::SurfaceMaterial surface{1.0, 0.0};
+  /// Smallest fraction of a segment's mass that may remain after the soft mass is taken out [-].
+  double min_remaining_fraction = 0.2;
+  /// Soft-soft contact between the muscles of the two legs. Off by default: the legs meet through their rigid
+  /// leg shapes (which carry the flesh radius, body.yaml) and soft-vs-rigid node contact; soft-soft node-face
+  /// contact adds the face trees and the continuous (CCD) stage for a contact the rigid shapes already take.
+  bool soft_soft_between_legs = false;
+};
+
+/// Phase 1. `model` is the model to assemble (all_in_bones lumping), `poses` the segment poses at t = 0.
+/// Throws InputError if a segment would keep less than options.min_remaining_fraction of its mass.
+SoftLegPlan plan_soft_legs(const MuscleLibrary& lib, const BodyModel& model, const std::vector<bodies::Pose>& poses,
+                           const MeshSettings& mesh, const SoftLegOptions& options = {});
+
+/// The soft bodies in the world.
+struct SoftLegs {
+  std::vector<engine::SoftBodyId> ids;  ///< per volume of the plan
+  std::vector<std::string> names;
+  std::size_t nodes = 0, tets = 0, anchors = 0;
+};
+
+/// Phase 2: anchors every origin / insertion node to the engine body of its frame (the nearest piece of a
+/// flexible bone: smallest distance to the piece's axis), sets the collision filters and adds the soft bodies.
+/// `body` must be the assembly of plan.model.
+SoftLegs add_soft_legs(engine::World& world, const AssembledBody& body, const SoftLegPlan& plan,
+                       const SoftLegOptions& options = {});
+
+/// Largest anchor error [m] and smallest volume ratio J [-] over the soft bodies (World queries).
+double soft_anchor_error_max(const engine::World& world, const SoftLegs& legs);
+double soft_min_volume_ratio(const engine::World& world, const SoftLegs& legs);
+
+}  // namespace ped::bodies::soft

@@ -1,0 +1,139 @@
+// The soft leg muscles in the assembled AM50 body (bodies/soft/body_muscles.h):
+//  * the AM50 reference taken from the body model equals the stand-in of osim_map.yaml (the volumes built on
+//    the body are the ones the volume tests check);
+//  * the soft mass comes out of the bones: bones + soft = 77 kg exactly, per frame as attributed;
+//  * frame poses in the upright reference posture are the reference frames;
+//  * every origin / insertion node is anchored to a bone piece of its frame, the nearest one; the soft bodies
+//    take their leg's collision group; zone materials reach the engine (one material index per tetrahedron).
+#include "bodies/soft/body_muscles.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "bodies/load.h"
+#include "bodies/posture.h"
+#include "engine/core/error.h"
+
+using namespace ped::bodies;
+using namespace ped::bodies::soft;
+using ::testing::HasSubstr;
+
+namespace {
+
+const MuscleLibrary& lib() {
+  static const MuscleLibrary l = load_muscle_library();
+  return l;
+}
+const BodyModel& am50() {
+  static const BodyModel m = load_body_model(PED_DATA_DIR "/bodies/am50");
+  return m;
+}
+std::vector<ped::bodies::Pose> reference_segment_poses(const BodyModel& m) {
+  std::vector<ped::bodies::Pose> p;
+  for (const auto& g : m.segments) p.push_back(g.reference);
+  return p;
+}
+
+}  // namespace
+
+TEST(BodyMuscles, ReferenceFromTheBodyModelEqualsTheStandIn) {
+  const Am50Reference ref = am50_reference(am50());
+  const Am50Reference& st = lib().standin;
+  for (const char* l : {"hip_width", "thigh_length", "shank_length", "foot_length"})
+    EXPECT_NEAR(ref.length(l), st.length(l), 2e-5) << l;  // the stand-in's values are rounded to 1 um
+  for (const char* f : {"pelvis", "femur_r", "tibia_r", "foot_r", "femur_l", "tibia_l", "foot_l", "patella_r"}) {
+    ASSERT_TRUE(ref.frames.count(f)) << f;
+    EXPECT_LT((ref.frames.at(f).position - st.frames.at(f).position).norm(), 2e-4) << f;
+  }
+}
+
+TEST(BodyMuscles, ReferencePostureFramesAreTheReferenceFrames) {
+  const auto poses = frame_poses(am50(), reference_segment_poses(am50()));
+  const Am50Reference ref = am50_reference(am50());
+  for (const auto& [f, X] : ref.frames) {
+    EXPECT_LT((poses.at(f).position - X.position).norm(), 1e-12) << f;
+    EXPECT_LT(poses.at(f).orientation.angularDistance(X.orientation), 1e-12) << f;
+  }
+}
+
+TEST(BodyMuscles, SoftMassComesOutOfTheBonesAndAnchorsSitOnTheirBones) {
+  const BodyModel& m = am50();
+  const auto poses = solve_posture(m, load_posture(PED_DATA_DIR "/bodies/am50/postures/tb024_midstance.yaml", m));
+  const SoftLegPlan plan = plan_soft_legs(lib(), m, poses, lib().mesh);
+  EXPECT_EQ(plan.legs.volumes.size(), 20u);
+  EXPECT_NEAR(plan.model.total_mass() + plan.mass.total, m.total_mass(), 1e-9);
+  EXPECT_NEAR(m.total_mass(), 77.0, 1e-9);
+  double removed = 0.0;
+  for (std::size_t i = 0; i < m.segments.size(); ++i) {
+    removed += plan.segment_soft_mass[i];
+    EXPECT_NEAR(plan.model.segments[i].mass + plan.segment_soft_mass[i], m.segments[i].mass, 1e-12) << m.segments[i].name;
+    EXPECT_GE(plan.model.segments[i].mass, 0.2 * m.segments[i].mass) << m.segments[i].name;
+  }
+  EXPECT_NEAR(removed, plan.mass.total, 1e-9);
+  for (const auto& [frame, kg] : plan.mass.by_frame) {
+    double seg = 0.0;
+    const auto segs = frame_segments(m, frame);
+    for (int i : segs) seg += plan.segment_soft_mass[static_cast<std::size_t>(i)];
+    EXPECT_NEAR(seg, kg, 1e-12) << frame;
+    if (segs.size() >= 3) {  // flexible bone: the end pieces at the joints keep their mass
+      EXPECT_EQ(plan.segment_soft_mass[static_cast<std::size_t>(segs.front())], 0.0) << frame;
+      EXPECT_EQ(plan.segment_soft_mass[static_cast<std::size_t>(segs.back())], 0.0) << frame;
+    }
+  }
+  EXPECT_GT(plan.h_stable, 0.0);
+  EXPECT_EQ(plan.substeps(1e-4), 1) << "stable sub-step " << plan.h_stable << " s set by " << plan.h_stable_body;
+  for (const auto& b : plan.bodies) {
+    EXPECT_EQ(b.desc.tet_material.size(), b.desc.tets.size()) << b.desc.name;
+    EXPECT_EQ(b.desc.materials.size(), 3u);
+  }
+
+  ped::engine::WorldSettings ws;
+  ws.backend = ped::engine::Backend::bullet;
+  ws.bullet_deformable_world = true;
+  ws.substeps = 2;
+  auto world = ped::engine::make_world(ws);
+  const AssembledBody body = assemble(*world, plan.model, poses);
+  const SoftLegs legs = add_soft_legs(*world, body, plan);
+  EXPECT_EQ(world->soft_body_count(), 20);
+  EXPECT_EQ(legs.nodes, plan.mass.nodes);
+  EXPECT_EQ(legs.tets, plan.mass.tets);
+  std::size_t anchors = 0;
+  for (std::size_t k = 0; k < legs.ids.size(); ++k) {
+    const auto& d = world->soft_body_desc(legs.ids[k]);
+    const MuscleVolume& v = plan.legs.volumes[k];
+    EXPECT_EQ(d.anchors.size(), v.origin.nodes.size() + v.insertion.nodes.size()) << v.name;
+    anchors += d.anchors.size();
+    const int femur = body.model.segment_index(std::string("femur_") + v.side + "_1");
+    EXPECT_EQ(d.filter.group, world->body_desc(body.bodies[static_cast<std::size_t>(femur)]).filter.group) << v.name;
+    // every anchor body is a segment of the node set's frame
+    for (std::size_t a = 0; a < d.anchors.size(); ++a) {
+      const bool origin = a < v.origin.nodes.size();
+      const NodeSet& set = origin ? v.origin : v.insertion;
+      const auto segs = frame_segments(body.model, set.frame);
+      bool found = false;
+      for (int i : segs) found = found || body.bodies[static_cast<std::size_t>(i)] == d.anchors[a].body;
+      EXPECT_TRUE(found) << v.name << " anchor " << a << " on frame " << set.frame;
+    }
+  }
+  EXPECT_EQ(legs.anchors, anchors);
+  EXPECT_LT(soft_anchor_error_max(*world, legs), 1e-12);
+  EXPECT_NEAR(soft_min_volume_ratio(*world, legs), 1.0, 1e-12);
+  // the patella-inserting quadriceps anchor on the patella, the hamstrings' origin on the pelvis
+  const auto& rf = world->soft_body_desc(world->find_soft_body("rectus_femoris_r"));
+  EXPECT_EQ(world->body_desc(rf.anchors.front().body).name, "AM50/pelvis");
+}
+
+TEST(BodyMuscles, TooMuchSoftMassForABoneIsRefused) {
+  const BodyModel& m = am50();
+  SoftLegOptions o;
+  o.min_remaining_fraction = 0.9;
+  try {
+    plan_soft_legs(lib(), m, reference_segment_poses(m), lib().mesh, o);
+    FAIL() << "expected an InputError";
+  } catch (const ped::InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("body model 'AM50': the soft muscles attributed to '"));
+    EXPECT_THAT(e.what(), HasSubstr("at least 0.9 of the mass must stay in the bones"));
+  }
+}
