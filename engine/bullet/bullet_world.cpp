@@ -868,17 +868,21 @@ class BulletWorld final : public World, private StepHooks {
   /// (soft-rigid contact is by nodes), and a soft body that may collide with no other soft body drops its tree
   /// (rebuilt if a partner appears), so neither Bullet's per-step refit nor the CCD stage touches it.
   void update_face_trees() {
-    if (!face_trees_dirty_) return;
-    face_trees_dirty_ = false;
     const btSoftBodyArray& sb = deformable_world_->getSoftBodyArray();
+    if (face_trees_dirty_) {
+      face_trees_dirty_ = false;
+      soft_partner_.assign(static_cast<std::size_t>(sb.size()), 0);
+      for (int i = 0; i < sb.size(); ++i)
+        for (int j = 0; j < sb.size(); ++j)
+          if (j != i && soft_pair_collides(i, j)) soft_partner_[static_cast<std::size_t>(i)] = 1;
+    }
+    // Every step: Bullet (re)builds a face tree in its first predict step of a body with SDF_RD contact.
     for (int i = 0; i < sb.size(); ++i) {
-      bool partner = false;
-      for (int j = 0; j < sb.size() && !partner; ++j) partner = j != i && soft_pair_collides(i, j);
       btSoftBody* p = sb[i];
       const bool has_tree = p->m_fdbvt.m_root != nullptr;
-      if (partner && !has_tree) {
+      if (soft_partner_[static_cast<std::size_t>(i)] && !has_tree) {
         p->initializeFaceTree();
-      } else if (!partner && has_tree) {
+      } else if (!soft_partner_[static_cast<std::size_t>(i)] && has_tree) {
         p->m_fdbvt.clear();
         delete p->m_fdbvnt;
         p->m_fdbvnt = nullptr;
@@ -886,8 +890,6 @@ class BulletWorld final : public World, private StepHooks {
       }
     }
   }
-
-  // ---- StepHooks
   void before_rigid_integration() override {
     update_face_trees();
     start_velocity_.resize(bodies_.size());
@@ -1107,6 +1109,7 @@ class BulletWorld final : public World, private StepHooks {
   std::unique_ptr<btDeformableGravityForce> soft_gravity_;  // one force object for every soft body
   bool excluded_soft_pairs_ = false;
   bool face_trees_dirty_ = true;  // soft bodies or soft-soft exclusions changed (update_face_trees)
+  std::vector<char> soft_partner_;  // per deformable-world soft body: may collide with another soft body
   std::vector<StartVelocity> start_velocity_;  // deformable world: per body, see LimitedJoint
 };
 
