@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -109,22 +110,32 @@ void validate_material(const BoneMaterial& m) {
                 "in [0, 0.5)", m.poisson_ratio);
 }
 
-SurfacePoint surface_point(const BoneSection& s, const BoneMaterial& m, const SectionLoads& f, double theta) {
+namespace {
+
+/// The surface point at the angle with cosine c and sine sn (see surface_point()).
+SurfacePoint surface_point_cs(const BoneSection& s, const BoneMaterial& m, const SectionLoads& f, double theta,
+                              double c, double sn) {
   const double E = m.youngs_modulus_pa, nu = m.poisson_ratio;
   const double a = s.a_m, b = s.b_m;
   SurfacePoint p;
   p.theta = theta;
-  p.y_m = a * std::cos(theta);
-  p.z_m = b * std::sin(theta);
+  p.y_m = a * c;
+  p.z_m = b * sn;
   p.eps_axial = f.n / (E * s.area_m2) + f.my * p.z_m / (E * s.iy_m4) - f.mz * p.y_m / (E * s.iz_m4);
   p.tau_pa = 2.0 * std::abs(f.t) * a * a * b * b / (s.j_m4 * (a * a + b * b)) *
              std::sqrt(p.y_m * p.y_m / (a * a * a * a) + p.z_m * p.z_m / (b * b * b * b));
   const double h = 0.5 * E * p.eps_axial;
-  const double r = std::hypot(h, p.tau_pa);
+  const double r = std::sqrt(h * h + p.tau_pa * p.tau_pa);  // stresses of bone: far from overflow
   const double s1 = h + r, s2 = h - r;
   p.eps_max = (s1 - nu * s2) / E;
   p.eps_min = (s2 - nu * s1) / E;
   return p;
+}
+
+}  // namespace
+
+SurfacePoint surface_point(const BoneSection& s, const BoneMaterial& m, const SectionLoads& f, double theta) {
+  return surface_point_cs(s, m, f, theta, std::cos(theta), std::sin(theta));
 }
 
 std::vector<SurfacePoint> surface_strain(const BoneSection& s, const BoneMaterial& m, const SectionLoads& f,
@@ -141,12 +152,27 @@ std::vector<SurfacePoint> surface_strain(const BoneSection& s, const BoneMateria
 
 namespace {
 
+constexpr std::size_t kPoints = 90;  // 4 deg: eps_1(theta) varies on the scale of the section (pi), the bracket is then refined
+
+/// cos and sin of the kPoints scan angles (immutable, computed once).
+const std::array<std::array<double, 2>, kPoints>& scan_angles() {
+  static const auto table = [] {
+    std::array<std::array<double, 2>, kPoints> t{};
+    for (std::size_t k = 0; k < kPoints; ++k) {
+      const double th = 2.0 * kPi / kPoints * static_cast<double>(k);
+      t[k] = {std::cos(th), std::sin(th)};
+    }
+    return t;
+  }();
+  return table;
+}
+
 StrainPeak peak_unchecked(const BoneSection& s, const BoneMaterial& m, const SectionLoads& f) {
-  constexpr std::size_t kPoints = 720;
   const double step = 2.0 * kPi / kPoints;
-  SurfacePoint best = surface_point(s, m, f, 0.0);
+  const auto& cs = scan_angles();
+  SurfacePoint best = surface_point_cs(s, m, f, 0.0, cs[0][0], cs[0][1]);
   for (std::size_t k = 1; k < kPoints; ++k) {
-    const SurfacePoint p = surface_point(s, m, f, step * static_cast<double>(k));
+    const SurfacePoint p = surface_point_cs(s, m, f, step * static_cast<double>(k), cs[k][0], cs[k][1]);
     if (p.eps_max > best.eps_max) best = p;
   }
   // Golden-section refinement on the bracket around the best sample.

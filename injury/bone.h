@@ -87,7 +87,7 @@ std::vector<SurfacePoint> surface_strain(const BoneSection& s, const BoneMateria
 /// Strain state at one angle.
 SurfacePoint surface_point(const BoneSection& s, const BoneMaterial& m, const SectionLoads& f, double theta);
 
-/// The largest maximum principal strain around the circumference (sampled at 720 angles, then refined
+/// The largest maximum principal strain around the circumference (sampled at 90 angles, 4 deg apart, then refined
 /// by golden-section search to 1e-9 rad), with the axial extremes.
 struct StrainPeak {
   SurfacePoint at;           ///< where eps_1 is largest

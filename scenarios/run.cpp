@@ -383,8 +383,13 @@ bool run_scenario(const Scenario& s, output::RunDirectory& out, const RunOptions
       soft_j_min = std::min(soft_j_min, j);
       soft_anchor_err = std::max(soft_anchor_err, bodies::soft::soft_anchor_error_max(*world, soft));
       rec["soft_j_min"].push_back(j);
-      if (!(j > 0.0))
-        throw NumericalError(fmt::format("a soft-muscle tetrahedron inverted at t = {:.6f} s (volume ratio J = {:.3g})", t, j));
+      if (!(j > 0.0)) {
+        std::string which;
+        for (std::size_t k = 0; k < soft.ids.size(); ++k)
+          if (world->soft_min_volume_ratio(soft.ids[k]) == j) which = soft.names[k];
+        throw NumericalError(fmt::format("a tetrahedron of the soft muscle '{}' inverted at t = {:.6f} s (volume ratio J = {:.3g})",
+                                         which, t, j));
+      }
     }
     const auto ce = contact_energy();
     const double stored = ce.stored, w_vehicle = ce.work_on_targets, dissipated = ce.dissipated();

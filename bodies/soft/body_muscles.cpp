@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "bodies/soft/stability.h"
 #include "engine/core/error.h"
@@ -190,6 +191,11 @@ SoftLegs add_soft_legs(engine::World& world, const AssembledBody& body, const So
     const int femur = m.segment_index(std::string("femur_") + v.side + "_1");
     check(femur >= 0, "add_soft_legs: body model '{}' has no segment 'femur_{}_1'", m.name, v.side);
     d.filter = world.body_desc(body.bodies[static_cast<std::size_t>(femur)]).filter;
+    if (!options.collide_with_other_body_parts) {  // the body's own group bits out of the mask
+      std::uint32_t body_bits = 0;
+      for (auto b : body.bodies) body_bits |= world.body_desc(b).filter.group;
+      d.filter.mask &= ~body_bits;
+    }
     d.surface = options.surface;
     out.ids.push_back(world.add_soft_body(d));
     out.names.push_back(d.name);

@@ -65,6 +65,12 @@ struct SoftLegOptions {
   /// leg shapes (which carry the flesh radius, body.yaml) and soft-vs-rigid node contact; soft-soft node-face
   /// contact adds the face trees and the continuous (CCD) stage for a contact the rigid shapes already take.
   bool soft_soft_between_legs = false;
+  /// Soft-rigid contact of the muscles with the body's other parts (the other leg's bones, the arm of that side:
+  /// body.yaml self_collision). Off by default: those parts meet the leg through its rigid shapes, which carry the
+  /// flesh radius; the muscles lie inside them, so a partner pressed into the leg reaches the muscle nodes only
+  /// after passing the flesh and then squeezes them against their own bones (elements inverted within 45 ms of
+  /// the bumper contact of the paper's case with it on). Ground and vehicle contact are always on.
+  bool collide_with_other_body_parts = false;
 };
 
 /// Phase 1. `model` is the model to assemble (all_in_bones lumping), `poses` the segment poses at t = 0.

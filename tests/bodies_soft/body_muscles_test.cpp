@@ -107,6 +107,8 @@ TEST(BodyMuscles, SoftMassComesOutOfTheBonesAndAnchorsSitOnTheirBones) {
     anchors += d.anchors.size();
     const int femur = body.model.segment_index(std::string("femur_") + v.side + "_1");
     EXPECT_EQ(d.filter.group, world->body_desc(body.bodies[static_cast<std::size_t>(femur)]).filter.group) << v.name;
+    for (auto b : body.bodies)  // no contact with the body's own parts (SoftLegOptions::collide_with_other_body_parts)
+      EXPECT_EQ(d.filter.mask & world->body_desc(b).filter.group, 0u) << v.name << " vs " << world->body_desc(b).name;
     // every anchor body is a segment of the node set's frame
     for (std::size_t a = 0; a < d.anchors.size(); ++a) {
       const bool origin = a < v.origin.nodes.size();
