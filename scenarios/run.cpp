@@ -250,7 +250,7 @@ bool run_scenario(const Scenario& s, output::RunDirectory& out, const RunOptions
   if (car)
     for (const auto& z : vmodel.zones) ts_cols.push_back("contact_" + z.name + "_N");
   for (const char* e : {"kinetic_J", "potential_J", "elastic_J", "contact_stored_J", "vehicle_work_J", "joint_work_J",
-                        "contact_dissipated_J", "error_J"})
+                        "contact_dissipated_J", "spring_damping_J", "error_J"})
     ts_cols.push_back(std::string("energy_") + e);
 
   csv::Writer traj(out.path("trajectories.csv"), traj_cols);
@@ -277,8 +277,9 @@ bool run_scenario(const Scenario& s, output::RunDirectory& out, const RunOptions
 
   // Energy bookkeeping: E = KE + PE + bone-spring elastic + vehicle-contact stored; inputs = work of the vehicle
   // contact on the pedestrian + work of the passive joint loads (elastic and damping, applied by our code).
-  // The residual contains what the engines dissipate without reporting it (ground contact and friction, hard
-  // joint limits, bone-spring damping).
+  // Dissipation reported: vehicle contact (hysteresis, damping, friction: inside W_vehicle), passive joint damping
+  // (inside W_joints), bone-spring damping (D_springs). The residual contains what the engines dissipate without
+  // reporting it (ground and body-body contact and friction, hard joint limits, soft-body anchors and contacts).
   double joint_work = 0.0;
   // Energies of the whole pedestrian: rigid bodies plus soft-body nodes (kinetic, gravity, strain).
   const auto soft_sum = [&](double (engine::World::*f)(engine::SoftBodyId) const) {
@@ -393,10 +394,11 @@ bool run_scenario(const Scenario& s, output::RunDirectory& out, const RunOptions
     }
     const auto ce = contact_energy();
     const double stored = ce.stored, w_vehicle = ce.work_on_targets, dissipated = ce.dissipated();
-    const double err = (ke + pe + el + stored) - e0 - w_vehicle - joint_work;
+    const double spring_damping = world->spring_damping_work();
+    const double err = (ke + pe + el + stored) - e0 - w_vehicle - joint_work + spring_damping;
     e_scale = std::max({e_scale, std::abs(w_vehicle), ke});
     energy_error_abs = std::max(energy_error_abs, std::abs(err));
-    for (double v : {ke, pe, el, stored, w_vehicle, joint_work, dissipated, err}) row.push_back(v);
+    for (double v : {ke, pe, el, stored, w_vehicle, joint_work, dissipated, spring_damping, err}) row.push_back(v);
     rec["energy_kinetic"].push_back(ke);
     rec["energy_error"].push_back(err);
     ts.row(row);
@@ -538,8 +540,8 @@ bool run_scenario(const Scenario& s, output::RunDirectory& out, const RunOptions
   sm["energy_error_max"] = energy_error_max;
   sm["energy_error_max_J"] = energy_error_abs;
   sm["energy_error_note"] =
-      "max over time of |E - E0 - W_vehicle - W_joints| / max over time of (vehicle work, kinetic energy, 1 J); includes dissipation the engines do "
-      "not report separately (ground contact and friction, hard joint limits, bone-spring damping)";
+      "max over time of |E - E0 - W_vehicle - W_joints + D_springs| / max over time of (vehicle work, kinetic energy, 1 J); includes dissipation "
+      "the engines do not report separately (ground and body-body contact and friction, hard joint limits, soft-body anchors and contacts)";
 
   const bool enough_head = head_t.size() >= 16;
   injury::HeadAssessment head_res;

@@ -377,7 +377,7 @@ Pose World::frame_pose_W(BodyId b, const Pose& X_BF) const {
 }
 
 // ---- springs: section loads from the relative motion of S2 with respect to S1
-void World::accumulate_spring_loads(std::vector<Load>& loads) {
+void World::accumulate_spring_loads(std::vector<Load>& loads, double h) {
   for (int i = 0; i < spring_count(); ++i) {
     const SpringDesc& d = springs_[i];
     const kin::FrameMotion f1 =
@@ -391,6 +391,14 @@ void World::accumulate_spring_loads(std::vector<Load>& loads) {
     w.force = d.stiffness.head<3>().cwiseProduct(rel.p) + d.damping.head<3>().cwiseProduct(rel.p_dot);
     w.moment = d.stiffness.tail<3>().cwiseProduct(theta) + d.damping.tail<3>().cwiseProduct(rel.w);
     spring_loads_[i] = w;
+    // Work of the damping load of the previous sub-step (held over it) on the mean of the relative velocities at
+    // its start and its end (= now), as the integrator applied it; this sub-step's load is settled at the next call.
+    if (spring_damping_prev_.size() != springs_.size()) spring_damping_prev_.assign(springs_.size(), {});
+    DampingRecord& prev = spring_damping_prev_[static_cast<std::size_t>(i)];
+    if (prev.h > 0)
+      spring_damping_work_ += prev.h * (prev.force.dot(0.5 * (prev.p_dot + rel.p_dot)) +
+                                        prev.moment.dot(0.5 * (prev.w + rel.w)));
+    prev = {h, d.damping.head<3>().cwiseProduct(rel.p_dot), d.damping.tail<3>().cwiseProduct(rel.w), rel.p_dot, rel.w};
     const Mat3 R1 = f1.X_WF.orientation.toRotationMatrix();
     const Vec3 F_W = R1 * w.force;   // on body1 at the S2 origin; body2 gets -F
     const Vec3 M_W = R1 * w.moment;
@@ -434,7 +442,7 @@ void World::step() {
   std::vector<Load> loads;
   for (int s = 0; s < settings_.substeps; ++s) {
     loads = user_loads_;
-    accumulate_spring_loads(loads);
+    accumulate_spring_loads(loads, h);
     do_step(h, loads, nodal_loads_);
   }
   for (const auto& l : loads)

@@ -517,7 +517,7 @@ class World {
   void check_body(BodyId b, std::string_view what) const;
   void check_dynamic_or_world(BodyId b, std::string_view what) const;
   Pose frame_pose_W(BodyId b, const Pose& X_BF) const;
-  void accumulate_spring_loads(std::vector<Load>& loads);
+  void accumulate_spring_loads(std::vector<Load>& loads, double h);
 
   WorldSettings settings_;
   double time_ = 0.0;
@@ -529,6 +529,22 @@ class World {
   std::vector<int> soft_bodies_;      ///< node count per soft body
   std::vector<Load> user_loads_;
   std::vector<std::vector<Vec3>> nodal_loads_;
+
+  // ===== Additions (issue 6) =====
+ public:
+  /// Energy dissipated by the damping of all springs since the start [J]: per sub-step, the damping load (held over
+  /// the sub-step, as applied) times the mean of the relative velocities at the sub-step's start and end, times its
+  /// length; settled at the start of the next sub-step (the last sub-step's share comes with the next step).
+  double spring_damping_work() const { return spring_damping_work_; }
+
+ private:
+  struct DampingRecord {
+    double h = 0.0;                                     ///< sub-step the load was held over [s] (0: none yet)
+    Vec3 force = Vec3::Zero(), moment = Vec3::Zero();   ///< damping load, S1 axes [N, N*m]
+    Vec3 p_dot = Vec3::Zero(), w = Vec3::Zero();        ///< relative velocities at its start, S1 axes
+  };
+  double spring_damping_work_ = 0.0;
+  std::vector<DampingRecord> spring_damping_prev_;  ///< per spring
 
   // ===== Additions (issue 5: soft bodies on Bullet) =====
  public:

@@ -290,6 +290,22 @@ TEST_P(WorldTest, SpringStaticMomentGivesTheSectionMoment) {
   EXPECT_NEAR(s.w->spring_energy(), 0.5 * M.squaredNorm() / 4e3, 1e-3 * 0.5 * M.squaredNorm() / 4e3);
 }
 
+// The damping of a released, oscillating bone spring dissipates exactly the mechanical energy it loses: kinetic +
+// elastic + spring_damping_work() stays at its initial value (no gravity, no other load) within 0.5 % of it.
+TEST_P(WorldTest, SpringDampingWorkIsTheEnergyTheSpringTakesOut) {
+  auto s = bone_spring(make(1e-4, Vec3::Zero()));
+  BodyState st = s.w->body_state(s.piece);
+  st.linear_velocity = Vec3(0.2, -0.1, 0.05);
+  st.angular_velocity = Vec3(1.0, 0.5, -2.0);
+  s.w->set_body_state(s.piece, st);
+  const double e0 = s.w->kinetic_energy() + s.w->spring_energy();
+  EXPECT_EQ(s.w->spring_damping_work(), 0.0);
+  for (int i = 0; i < 3000; ++i) s.w->step();
+  const double e = s.w->kinetic_energy() + s.w->spring_energy();
+  EXPECT_LT(e, 0.2 * e0);  // half-critically damped: most of it is gone
+  EXPECT_NEAR(e + s.w->spring_damping_work(), e0, 5e-3 * e0);
+}
+
 TEST_P(WorldTest, TooStiffSpringIsRejectedWithTheStabilityNumbers) {
   auto w = make(1e-3);
   BodyDesc d = box_body("piece", 3.0, Vec3(0.02, 0.02, 0.1));
