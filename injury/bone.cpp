@@ -180,7 +180,7 @@ StrainPeak peak_unchecked(const BoneSection& s, const BoneMaterial& m, const Sec
   const double g = (std::sqrt(5.0) - 1.0) / 2.0;
   double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
   double f1 = surface_point(s, m, f, x1).eps_max, f2 = surface_point(s, m, f, x2).eps_max;
-  while (hi - lo > 1e-9) {
+  while (hi - lo > 1e-7) {  // [rad]; the strain error is of order eps * 1e-14
     if (f1 < f2) {
       lo = x1;
       x1 = x2;

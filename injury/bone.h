@@ -88,7 +88,7 @@ std::vector<SurfacePoint> surface_strain(const BoneSection& s, const BoneMateria
 SurfacePoint surface_point(const BoneSection& s, const BoneMaterial& m, const SectionLoads& f, double theta);
 
 /// The largest maximum principal strain around the circumference (sampled at 90 angles, 4 deg apart, then refined
-/// by golden-section search to 1e-9 rad), with the axial extremes.
+/// by golden-section search to 1e-7 rad), with the axial extremes.
 struct StrainPeak {
   SurfacePoint at;           ///< where eps_1 is largest
   double eps_axial_max = 0;  ///< largest eps_xx around the circumference [-]

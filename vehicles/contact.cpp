@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <limits>
 #include <array>
 #include <cmath>
 
@@ -272,9 +273,47 @@ double max_width(const Shape& s) {
 
 }  // namespace
 
+namespace {
+
+/// Radius [m] of a sphere about the shape frame's origin that contains the shape.
+double bounding_radius(const Shape& s) {
+  switch (s.type) {
+    case ShapeType::sphere: return s.radius;
+    case ShapeType::capsule: return s.radius + 0.5 * s.length;
+    case ShapeType::box: return s.half_extents.norm();
+    case ShapeType::ellipsoid: return s.half_extents.maxCoeff();
+    case ShapeType::convex_hull: {
+      double r = 0.0;
+      for (const auto& p : s.points) r = std::max(r, p.norm());
+      return r;
+    }
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
+/// False if a sphere (centre c in V, radius r) cannot reach the zone: outside its lateral range, or outside the
+/// x-z box of its profile points grown by the zone's thickness (its solid lies within that distance behind the
+/// surface). A broad phase only: every pair it keeps goes through the exact test.
+bool may_touch(const VehicleModel& m, const Zone& z, const Vec3& c, double r) {
+  if (c.y() + r < z.y_min || c.y() - r > z.y_max) return false;
+  double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, z0 = x0, z1 = -x0;
+  for (int k = z.first_segment; k <= z.last_segment + 1; ++k) {
+    const Vec2 P = m.profile.point(k);
+    x0 = std::min(x0, P.x());
+    x1 = std::max(x1, P.x());
+    z0 = std::min(z0, P.y());
+    z1 = std::max(z1, P.y());
+  }
+  const double g = z.thickness + r;
+  return c.x() >= x0 - g && c.x() <= x1 + g && c.z() >= z0 - g && c.z() <= z1 + g;
+}
+
+}  // namespace
+
 std::optional<Penetration> penetrate(const VehicleModel& m, int zone, const Shape& s) {
   const Zone& z = m.zones[static_cast<std::size_t>(zone)];
   const engine::Pose& X = s.pose;
+  if (!may_touch(m, z, X.position, bounding_radius(s))) return std::nullopt;
   switch (s.type) {
     case ShapeType::sphere:
       return penetrate_core(m, z, {X.position, X.position, s.radius});

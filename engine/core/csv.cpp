@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <charconv>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -147,9 +148,12 @@ std::string header_line(const std::vector<std::string>& names) {
 }
 
 void append_row(std::string& s, const double* v, std::size_t n) {
+  char buf[64];
   for (std::size_t j = 0; j < n; ++j) {
     if (j) s += ',';
-    fmt::format_to(std::back_inserter(s), "{:.10g}", v[j]);
+    // printf's %.10g (std::to_chars with a precision is specified as printf; about 3x faster than fmt's "{:.10g}")
+    const auto r = std::to_chars(buf, buf + sizeof buf, v[j], std::chars_format::general, 10);
+    s.append(buf, r.ptr);
   }
   s += '\n';
 }
