@@ -250,7 +250,7 @@ bool run_scenario(const Scenario& s, output::RunDirectory& out, const RunOptions
   if (car)
     for (const auto& z : vmodel.zones) ts_cols.push_back("contact_" + z.name + "_N");
   for (const char* e : {"kinetic_J", "potential_J", "elastic_J", "contact_stored_J", "vehicle_work_J", "joint_work_J",
-                        "contact_dissipated_J", "spring_damping_J", "error_J"})
+                        "contact_dissipated_J", "spring_damping_J", "body_contact_dissipated_est_J", "error_J"})
     ts_cols.push_back(std::string("energy_") + e);
 
   csv::Writer traj(out.path("trajectories.csv"), traj_cols);
@@ -278,9 +278,29 @@ bool run_scenario(const Scenario& s, output::RunDirectory& out, const RunOptions
   // Energy bookkeeping: E = KE + PE + bone-spring elastic + vehicle-contact stored; inputs = work of the vehicle
   // contact on the pedestrian + work of the passive joint loads (elastic and damping, applied by our code).
   // Dissipation reported: vehicle contact (hysteresis, damping, friction: inside W_vehicle), passive joint damping
-  // (inside W_joints), bone-spring damping (D_springs). The residual contains what the engines dissipate without
-  // reporting it (ground and body-body contact and friction, hard joint limits, soft-body anchors and contacts).
+  // (inside W_joints), bone-spring damping (D_springs), the rigid contacts' damping and friction (estimated,
+  // below). The residual contains what the engines dissipate without reporting it (hard joint limits, contact
+  // impulses beyond the estimate, soft-body anchors and contacts).
   double joint_work = 0.0;
+  // Rigid body-ground and body-body contacts (the engine's compliant contacts, settings().contact): dissipation
+  // estimated per step from the reported contacts as dt (c v_n^2 + mu F_n |v_t|), the normal damper and sliding
+  // Coulomb friction at the contact point's relative velocity (an estimate: the engines do not report the friction
+  // force nor the constraint impulses).
+  double body_contact_dissipated = 0.0;
+  const auto contact_dissipation_step = [&]() {
+    const double c = world->settings().contact.damping;
+    double p = 0.0;
+    for (const auto& k : world->contacts()) {
+      Vec3 v = world->point_velocity(k.body1, k.point);
+      if (k.body2.valid()) v -= world->point_velocity(k.body2, k.point);
+      const double vn = v.dot(k.normal);
+      const Vec3 vt = v - vn * k.normal;
+      const double mu = world->body_desc(k.body1).material.friction *
+                        (k.body2.valid() ? world->body_desc(k.body2).material.friction : 1.0);
+      p += c * vn * vn + mu * k.normal_force * vt.norm();
+    }
+    return p * dt;
+  };
   // Energies of the whole pedestrian: rigid bodies plus soft-body nodes (kinetic, gravity, strain).
   const auto soft_sum = [&](double (engine::World::*f)(engine::SoftBodyId) const) {
     double e = 0.0;
@@ -395,10 +415,11 @@ bool run_scenario(const Scenario& s, output::RunDirectory& out, const RunOptions
     const auto ce = contact_energy();
     const double stored = ce.stored, w_vehicle = ce.work_on_targets, dissipated = ce.dissipated();
     const double spring_damping = world->spring_damping_work();
-    const double err = (ke + pe + el + stored) - e0 - w_vehicle - joint_work + spring_damping;
+    const double err = (ke + pe + el + stored) - e0 - w_vehicle - joint_work + spring_damping + body_contact_dissipated;
     e_scale = std::max({e_scale, std::abs(w_vehicle), ke});
     energy_error_abs = std::max(energy_error_abs, std::abs(err));
-    for (double v : {ke, pe, el, stored, w_vehicle, joint_work, dissipated, spring_damping, err}) row.push_back(v);
+    for (double v : {ke, pe, el, stored, w_vehicle, joint_work, dissipated, spring_damping, body_contact_dissipated, err})
+      row.push_back(v);
     rec["energy_kinetic"].push_back(ke);
     rec["energy_error"].push_back(err);
     ts.row(row);
@@ -478,6 +499,7 @@ bool run_scenario(const Scenario& s, output::RunDirectory& out, const RunOptions
         for (std::size_t k = 0; k < loads[j].size(); ++k)
           joint_work += loads[j][k] * 0.5 * (js.qdot[j][k] + js1.qdot[j][k]) * dt;
       js = std::move(js1);
+      body_contact_dissipated += contact_dissipation_step();
 
       const Vec3 v_head = world->linear_velocity(head);
       const Vec3 a = (v_head - v_head_prev) / dt;
@@ -540,8 +562,9 @@ bool run_scenario(const Scenario& s, output::RunDirectory& out, const RunOptions
   sm["energy_error_max"] = energy_error_max;
   sm["energy_error_max_J"] = energy_error_abs;
   sm["energy_error_note"] =
-      "max over time of |E - E0 - W_vehicle - W_joints + D_springs| / max over time of (vehicle work, kinetic energy, 1 J); includes dissipation "
-      "the engines do not report separately (ground and body-body contact and friction, hard joint limits, soft-body anchors and contacts)";
+      "max over time of |E - E0 - W_vehicle - W_joints + D_springs + D_contacts,est| / max over time of (vehicle work, kinetic energy, 1 J); "
+      "D_contacts,est estimates the rigid contacts' damping and sliding friction from the reported contacts; the residual holds what the "
+      "engines dissipate without reporting it (hard joint limits, contact impulses beyond the estimate, soft-body anchors and contacts)";
 
   const bool enough_head = head_t.size() >= 16;
   injury::HeadAssessment head_res;
