@@ -185,7 +185,13 @@ bool run_scenario(const Scenario& s, output::RunDirectory& out, const RunOptions
   ao.fix_pelvis = s.body.hip_fixed;
   const bodies::AssembledBody body = bodies::assemble(*world, soft_plan ? soft_plan->model : model, poses0, ao);
   bodies::soft::SoftLegs soft;
-  if (soft_plan) soft = bodies::soft::add_soft_legs(*world, body, *soft_plan);
+  bodies::soft::Tethers tethers;
+  if (soft_plan) {
+    soft = bodies::soft::add_soft_legs(*world, body, *soft_plan);
+    tethers = bodies::soft::make_tethers(*world, body, soft, soft_plan->tether_frequency_hz, soft_plan->tether_damping_ratio);
+    log.info("soft leg muscles: {} anchors, {} confinement tethers ({:g} Hz, damping ratio {:g}; materials.yaml tether)",
+             soft.anchors, tethers.links.size(), soft_plan->tether_frequency_hz, soft_plan->tether_damping_ratio);
+  }
   const double soft_mass = soft_plan ? soft_plan->mass.total : 0.0;
   log.info("body {}: {} segments, {} joints, {} bone springs, mass {:.3f} kg (bones {:.3f} kg + soft muscles {:.3f} kg), "
            "posture {} (struck side {})",
@@ -309,7 +315,9 @@ bool run_scenario(const Scenario& s, output::RunDirectory& out, const RunOptions
   };
   const auto kinetic = [&]() { return world->kinetic_energy() + soft_sum(&engine::World::soft_kinetic_energy); };
   const auto potential = [&]() { return world->potential_energy() + soft_sum(&engine::World::soft_potential_energy); };
-  const auto elastic = [&]() { return world->spring_energy() + soft_sum(&engine::World::soft_elastic_energy); };
+  const auto elastic = [&]() {
+    return world->spring_energy() + soft_sum(&engine::World::soft_elastic_energy) + tethers.stored;
+  };
   double soft_j_min = std::numeric_limits<double>::infinity(), soft_anchor_err = 0.0;
   const auto contact_energy = [&]() {
     return car && car_stepped ? car->contact().energy() : vehicles::ContactEnergy{};
@@ -415,7 +423,8 @@ bool run_scenario(const Scenario& s, output::RunDirectory& out, const RunOptions
     const auto ce = contact_energy();
     const double stored = ce.stored, w_vehicle = ce.work_on_targets, dissipated = ce.dissipated();
     const double spring_damping = world->spring_damping_work();
-    const double err = (ke + pe + el + stored) - e0 - w_vehicle - joint_work + spring_damping + body_contact_dissipated;
+    const double err = (ke + pe + el + stored) - e0 - w_vehicle - joint_work + spring_damping + body_contact_dissipated +
+                       tethers.dissipated;
     e_scale = std::max({e_scale, std::abs(w_vehicle), ke});
     energy_error_abs = std::max(energy_error_abs, std::abs(err));
     for (double v : {ke, pe, el, stored, w_vehicle, joint_work, dissipated, spring_damping, body_contact_dissipated, err})
@@ -486,6 +495,7 @@ bool run_scenario(const Scenario& s, output::RunDirectory& out, const RunOptions
     for (step = 1; step <= n_steps; ++step) {
       const auto loads = bodies::passive_joint_loads(body, js);
       bodies::apply_passive_loads(*world, body);
+      bodies::soft::apply_tethers(*world, body, soft, tethers, dt);
       if (car) {
         car->before_step(*world);
         car_stepped = true;

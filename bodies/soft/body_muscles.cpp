@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <numbers>
 
 #include "bodies/soft/stability.h"
 #include "engine/core/error.h"
@@ -109,6 +110,8 @@ int SoftLegPlan::substeps(double dt) const { return substeps_for(dt, h_stable); 
 SoftLegPlan plan_soft_legs(const MuscleLibrary& lib, const BodyModel& model, const std::vector<bodies::Pose>& poses,
                            const MeshSettings& mesh, const SoftLegOptions& options) {
   SoftLegPlan plan;
+  plan.tether_frequency_hz = lib.materials.tether_frequency_hz;
+  plan.tether_damping_ratio = lib.materials.tether_damping_ratio;
   const Am50Reference ref = am50_reference(model);
   plan.legs = build_leg_muscles(lib, ref, frame_poses(model, poses), mesh, options.sides);
   plan.mass = mass_report(plan.legs.volumes);
@@ -208,6 +211,73 @@ SoftLegs add_soft_legs(engine::World& world, const AssembledBody& body, const So
       for (std::size_t b = a + 1; b < out.ids.size(); ++b)
         if (plan.legs.volumes[a].side != plan.legs.volumes[b].side) world.exclude_collision(out.ids[a], out.ids[b]);
   return out;
+}
+
+Tethers make_tethers(const engine::World& world, const AssembledBody& body, const SoftLegs& legs, double frequency_hz,
+                     double damping_ratio) {
+  require(frequency_hz >= 0.0 && std::isfinite(frequency_hz), "soft-muscle tether", "frequency_hz", ">= 0 Hz",
+          frequency_hz, "Hz");
+  require(damping_ratio >= 0.0 && std::isfinite(damping_ratio), "soft-muscle tether", "damping_ratio", ">= 0",
+          damping_ratio);
+  Tethers t;
+  if (frequency_hz == 0.0) return t;
+  const BodyModel& m = body.model;
+  const std::vector<bodies::Pose> poses = segment_poses(world, body);
+  const double w = 2.0 * std::numbers::pi * frequency_hz;
+  for (std::size_t k = 0; k < legs.ids.size(); ++k) {
+    const auto& d = world.soft_body_desc(legs.ids[k]);
+    std::vector<char> anchored(d.nodes.size(), 0);
+    for (const auto& a : d.anchors) anchored[static_cast<std::size_t>(a.node)] = 1;
+    // candidate segments: the muscle's leg (its collision group) and the pelvis
+    std::vector<int> cand;
+    for (std::size_t g = 0; g < m.segments.size(); ++g)
+      if (static_cast<int>(g) == m.root ||
+          world.body_desc(body.bodies[g]).filter.group == d.filter.group)
+        cand.push_back(static_cast<int>(g));
+    const auto x = world.node_positions(legs.ids[k]);
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      if (anchored[i]) continue;
+      int best = cand.front();
+      double dmin = std::numeric_limits<double>::infinity();
+      for (int g : cand) {
+        const Segment& sg = m.segments[static_cast<std::size_t>(g)];
+        const bodies::Pose& X = poses[static_cast<std::size_t>(g)];
+        const double dd = point_segment_distance(x[i], X.apply(sg.axis_from), X.apply(sg.axis_to));
+        if (dd < dmin) {
+          dmin = dd;
+          best = g;
+        }
+      }
+      const engine::Pose X_WB = world.pose(body.bodies[static_cast<std::size_t>(best)]);
+      const double mass = d.node_mass[i];
+      t.links.push_back({static_cast<int>(k), static_cast<int>(i), best, X_WB.inverse().transform(x[i]), mass * w * w,
+                         2.0 * damping_ratio * mass * w});
+    }
+  }
+  return t;
+}
+
+void apply_tethers(engine::World& world, const AssembledBody& body, const SoftLegs& legs, Tethers& t, double dt) {
+  if (t.links.empty()) return;
+  std::vector<std::vector<Vec3>> x(legs.ids.size()), v(legs.ids.size());
+  for (std::size_t k = 0; k < legs.ids.size(); ++k) {
+    x[k] = world.node_positions(legs.ids[k]);
+    v[k] = world.node_velocities(legs.ids[k]);
+  }
+  double stored = 0.0, power = 0.0;
+  for (const auto& l : t.links) {
+    const engine::BodyId b = body.bodies[static_cast<std::size_t>(l.segment)];
+    const Vec3 target = world.pose(b).transform(l.local);
+    const Vec3 d = target - x[static_cast<std::size_t>(l.soft)][static_cast<std::size_t>(l.node)];
+    const Vec3 dv = world.point_velocity(b, target) - v[static_cast<std::size_t>(l.soft)][static_cast<std::size_t>(l.node)];
+    const Vec3 f = l.k * d + l.c * dv;
+    world.add_nodal_force(legs.ids[static_cast<std::size_t>(l.soft)], l.node, f);
+    world.add_force(b, -f, target);
+    stored += 0.5 * l.k * d.squaredNorm();
+    power += l.c * dv.squaredNorm();
+  }
+  t.stored = stored;
+  t.dissipated += power * dt;
 }
 
 double soft_anchor_error_max(const engine::World& world, const SoftLegs& legs) {

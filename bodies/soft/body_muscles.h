@@ -51,6 +51,8 @@ struct SoftLegPlan {
   BodyModel model;                         ///< the input model with the soft mass taken out of the bones
   double h_stable = std::numeric_limits<double>::infinity();  ///< smallest stable sub-step of all bodies [s]
   std::string h_stable_body;               ///< the soft body that sets it
+  double tether_frequency_hz = 0.0;        ///< confinement tethers (materials.yaml tether) [Hz]
+  double tether_damping_ratio = 0.0;       ///< [-]
   /// Sub-steps needed for a step dt [s] (>= 1).
   int substeps(double dt) const;
 };
@@ -90,6 +92,29 @@ struct SoftLegs {
 /// `body` must be the assembly of plan.model.
 SoftLegs add_soft_legs(engine::World& world, const AssembledBody& body, const SoftLegPlan& plan,
                        const SoftLegOptions& options = {});
+
+/// Confinement tethers (STAND-IN for fascia, skin and surrounding tissue; data/bodies/am50/muscles/materials.yaml
+/// `tether`, UNCONFIRMED): every free (unanchored) node is tied to its rest position in the nearest segment of its
+/// leg (or the pelvis) by a spring-damper k = m (2 pi f)^2, c = 2 zeta m (2 pi f), with m the node's mass; the
+/// opposite load acts on the segment, so momentum is kept.
+struct Tethers {
+  struct Link {
+    int soft = 0;            ///< index into SoftLegs::ids
+    int node = 0;
+    int segment = 0;         ///< body-model segment (index into AssembledBody::bodies)
+    Vec3 local = Vec3::Zero();  ///< the node's rest position in the segment's engine body frame [m]
+    double k = 0.0, c = 0.0;    ///< [N/m], [N*s/m]
+  };
+  std::vector<Link> links;
+  double stored = 0.0;      ///< elastic energy of the tethers at the last apply_tethers() [J]
+  double dissipated = 0.0;  ///< work of the tether dampers since the start [J] (dt c |v_rel|^2 per step)
+};
+
+/// Tethers for every free node (none if frequency_hz is 0). Call after add_soft_legs(), before the first step.
+Tethers make_tethers(const engine::World& world, const AssembledBody& body, const SoftLegs& legs, double frequency_hz,
+                     double damping_ratio);
+/// Applies the tether loads for the next step of length dt [s] and updates the energy bookkeeping.
+void apply_tethers(engine::World& world, const AssembledBody& body, const SoftLegs& legs, Tethers& tethers, double dt);
 
 /// Largest anchor error [m] and smallest volume ratio J [-] over the soft bodies (World queries).
 double soft_anchor_error_max(const engine::World& world, const SoftLegs& legs);

@@ -81,6 +81,9 @@ TissueMaterials read_tissue_materials(const config::Value& root) {
   t.dt = sb["dt_s"].number(config::positive("s"), 1e-4);
   t.safety = sb["safety_factor"].number(config::Range{0.0, 1.0, true, false, ""}, 0.9);
   t.cap_stiff_tissues = sb["cap_stiff_tissues"].boolean(true);
+  const config::Value te = root["tether"];
+  t.tether_frequency_hz = te["frequency_hz"].number_or(0.0, config::between(0.0, 1000.0, "Hz"));
+  t.tether_damping_ratio = te["damping_ratio"].number_or(0.0, config::between(0.0, 2.0));
   return t;
 }
 

@@ -52,6 +52,11 @@ struct TissueMaterials {
   double dt = 1.0e-4;
   double safety = 0.9;
   bool cap_stiff_tissues = true;
+  /// Confinement tether (materials.yaml `tether`; STAND-IN for the fascia, skin and surrounding tissue that hold a
+  /// muscle on its bones, UNCONFIRMED): every free node is pulled towards its rest position in its nearest bone
+  /// piece by a spring-damper of this natural frequency [Hz] (0: off) and damping ratio [-] with the node's mass.
+  double tether_frequency_hz = 0.0;
+  double tether_damping_ratio = 0.0;
   const TissueMaterial& of(Tissue t) const;
 };
 

@@ -6,9 +6,8 @@ body:
   model: am50
   posture: tb024_midstance
   struck_side: right
-  # The rigid body for now: with the soft leg muscles (the bullet default) an element of the struck leg inverts
-  # within 45 ms of the bumper contact (the vehicle loads the rigid leg shapes, not the soft nodes; issue 6 note).
-  # Try them with --set body.soft_muscles=true.
+  # The rigid body (about 1 s per run); --set body.soft_muscles=true adds the soft leg-muscle volumes (the bullet
+  # default; about a minute per run).
   soft_muscles: false
 vehicle:
   type: suv

@@ -122,6 +122,18 @@ TEST(BodyMuscles, SoftMassComesOutOfTheBonesAndAnchorsSitOnTheirBones) {
   EXPECT_EQ(legs.anchors, anchors);
   EXPECT_LT(soft_anchor_error_max(*world, legs), 1e-12);
   EXPECT_NEAR(soft_min_volume_ratio(*world, legs), 1.0, 1e-12);
+  // confinement tethers: one per free node, k = m (2 pi f)^2; at rest they pull nothing and store nothing
+  const Tethers tethers = make_tethers(*world, body, legs, 40.0, 0.5);
+  EXPECT_EQ(tethers.links.size(), legs.nodes - legs.anchors);
+  const auto& l0 = tethers.links.front();
+  const double m0 = world->soft_body_desc(legs.ids[static_cast<std::size_t>(l0.soft)]).node_mass[static_cast<std::size_t>(l0.node)];
+  EXPECT_NEAR(l0.k, m0 * std::pow(2 * M_PI * 40.0, 2), 1e-9 * l0.k);
+  EXPECT_NEAR(l0.c, 2 * 0.5 * m0 * 2 * M_PI * 40.0, 1e-9 * l0.c);
+  Tethers t = tethers;
+  apply_tethers(*world, body, legs, t, 1e-4);
+  EXPECT_LT(t.stored, 1e-20);
+  EXPECT_EQ(t.dissipated, 0.0);
+  EXPECT_TRUE(make_tethers(*world, body, legs, 0.0, 0.5).links.empty());
   // the patella-inserting quadriceps anchor on the patella, the hamstrings' origin on the pelvis
   const auto& rf = world->soft_body_desc(world->find_soft_body("rectus_femoris_r"));
   EXPECT_EQ(world->body_desc(rf.anchors.front().body).name, "AM50/pelvis");

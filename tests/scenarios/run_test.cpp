@@ -207,6 +207,25 @@ TEST(ImpactRun, Fcr40PassiveIsPlausibleAndAgreesOnBothEngines) {
   fs::remove_all(o.dir);
 }
 
+// The paper's case (FCR 20 km/h) with the soft leg muscles (issue 6: "it must work ... with the soft leg-muscle
+// volumes"): normal termination, no inverted element, anchors hold; head impact time within 5 % of the rigid body's
+// (232.6 ms, same zone) since the muscles move with the legs; energy balance within the issue's 5 % (4.2 % measured).
+TEST(ImpactRun, PaperCaseWithSoftLegMusclesRunsToTheEnd) {
+  const auto r = run("paper-fcr-20kmh.yaml", {"body.soft_muscles=true", "output.sample_rate_hz=1000"}, "paper_soft");
+  ASSERT_TRUE(r.ok) << r.summary.dump(2);
+  const auto& s = r.summary;
+  EXPECT_EQ(s["soft_muscles"], true);
+  EXPECT_GT(s["soft_min_volume_ratio"].get<double>(), 0.1);
+  EXPECT_LT(s["soft_anchor_error_max_m"].get<double>(), 0.5e-3);
+  ASSERT_TRUE(s["head_impact_time_s"].is_number()) << s.dump(2);
+  EXPECT_NEAR(s["head_impact_time_s"].get<double>(), 0.2326, 0.05 * 0.2326);
+  EXPECT_EQ(s["head_impact_zone"], "bonnet");
+  EXPECT_LT(s["energy_error_max"].get<double>(), 0.05);
+  RecordProperty("hic15", std::to_string(s["hic15"].get<double>()));
+  RecordProperty("wall_time_s", std::to_string(s["wall_time_s"].get<double>()));
+  fs::remove_all(r.dir);
+}
+
 // A run stopped from outside (a signal in the CLI) ends in error termination with the reason, and keeps the CSV
 // rows written so far.
 TEST(ImpactRun, InterruptedRunKeepsItsFilesAndSaysWhy) {

@@ -44,3 +44,17 @@ soft_body:
   dt_s: 1.0e-4
   safety_factor: 0.9       # LS-DYNA default time-step scale factor TSSFAC (LS-DYNA Theory Manual)
   cap_stiff_tissues: true
+
+# Confinement tether (STAND-IN, UNCONFIRMED engineering choice; bodies/soft/body_muscles.h): the volumes here float
+# around their bones (no contact with their own bones or neighbours, which they overlap by construction), while
+# real muscles are held by fascia, skin and the surrounding tissue. Without it the soft bellies (mu 7.5 kPa) lag
+# the leg by centimetres under the bumper's ~100 g and their elements invert within 15-65 ms (soleus at 40 km/h,
+# gastrocnemius at 20 km/h, measured). Every free node gets a spring-damper to its rest position in its nearest
+# bone piece: natural frequency f with the node's own mass (k = m (2 pi f)^2; a node lags a / (2 pi f)^2 = 16 mm
+# at 100 g and 40 Hz), damping ratio zeta. Explicit: (2 pi f dt)^2 = 6e-4 at 1e-4 s, stable.
+# Chosen by the FCR 40 km/h run (measured): 80 and 150 Hz invert an element of the far leg's hamstrings at 104 /
+# 97 ms (nodes near the hip are tied to a femur piece while the muscle's origin is anchored on the pelvis, so
+# stiffer tethers shear them at large hip flexion); 40 Hz runs the 300 ms to normal termination.
+tether:
+  frequency_hz: 40
+  damping_ratio: 0.5
