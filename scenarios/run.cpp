@@ -256,7 +256,8 @@ bool run_scenario(const Scenario& s, output::RunDirectory& out, const RunOptions
   if (car)
     for (const auto& z : vmodel.zones) ts_cols.push_back("contact_" + z.name + "_N");
   for (const char* e : {"kinetic_J", "potential_J", "elastic_J", "contact_stored_J", "vehicle_work_J", "joint_work_J",
-                        "contact_dissipated_J", "spring_damping_J", "body_contact_dissipated_est_J", "error_J"})
+                        "contact_dissipated_J", "spring_damping_J", "body_contact_dissipated_est_J", "joint_constraint_work_J",
+                        "error_J"})
     ts_cols.push_back(std::string("energy_") + e);
 
   csv::Writer traj(out.path("trajectories.csv"), traj_cols);
@@ -284,15 +285,44 @@ bool run_scenario(const Scenario& s, output::RunDirectory& out, const RunOptions
   // Energy bookkeeping: E = KE + PE + bone-spring elastic + vehicle-contact stored; inputs = work of the vehicle
   // contact on the pedestrian + work of the passive joint loads (elastic and damping, applied by our code).
   // Dissipation reported: vehicle contact (hysteresis, damping, friction: inside W_vehicle), passive joint damping
-  // (inside W_joints), bone-spring damping (D_springs), the rigid contacts' damping and friction (estimated,
-  // below). The residual contains what the engines dissipate without reporting it (hard joint limits, contact
-  // impulses beyond the estimate, soft-body anchors and contacts).
+  // (inside W_joints), the joints' constraint reactions (hard limits, W_constraints), bone-spring damping
+  // (D_springs), the rigid contacts' damping and friction (estimated, below), the soft muscles' tethers. The
+  // residual contains what is not reported (contact impulses beyond the estimate, soft anchors and contacts).
   double joint_work = 0.0;
   // Rigid body-ground and body-body contacts (the engine's compliant contacts, settings().contact): dissipation
   // estimated per step from the reported contacts as dt (c v_n^2 + mu F_n |v_t|), the normal damper and sliding
   // Coulomb friction at the contact point's relative velocity (an estimate: the engines do not report the friction
   // force nor the constraint impulses).
   double body_contact_dissipated = 0.0;
+  // Work of the joints' constraint reactions (hard limits and the engines' position correction; ideal locked
+  // directions do no work): per step, the reaction the engine reports (body1 on body2 at the J2 origin) times the
+  // mean relative velocity of body2 with respect to body1 there over the step.
+  double joint_constraint_work = 0.0;
+  std::vector<engine::JointId> all_joints = body.joints;
+  if (body.pelvis_fix.valid()) all_joints.push_back(body.pelvis_fix);
+  const auto joint_rel_velocity = [&](engine::JointId j) {
+    const auto& d = world->joint_desc(j);
+    const Vec3 p = (world->pose(d.body2) * d.frame2).position;
+    Vec3 v = world->point_velocity(d.body2, p), w = world->angular_velocity(d.body2);
+    if (d.body1.valid()) {
+      v -= world->point_velocity(d.body1, p);
+      w -= world->angular_velocity(d.body1);
+    }
+    return std::pair<Vec3, Vec3>{v, w};
+  };
+  std::vector<std::pair<Vec3, Vec3>> joint_rel_prev;
+  for (auto j : all_joints) joint_rel_prev.push_back(joint_rel_velocity(j));
+  const auto joint_constraint_work_step = [&]() {
+    double work = 0.0;
+    for (std::size_t i = 0; i < all_joints.size(); ++i) {
+      const auto now = joint_rel_velocity(all_joints[i]);
+      const engine::Wrench r = world->joint_reaction(all_joints[i], engine::Frame::world);
+      work += dt * (r.force.dot(0.5 * (now.first + joint_rel_prev[i].first)) +
+                    r.moment.dot(0.5 * (now.second + joint_rel_prev[i].second)));
+      joint_rel_prev[i] = now;
+    }
+    return work;
+  };
   const auto contact_dissipation_step = [&]() {
     const double c = world->settings().contact.damping;
     double p = 0.0;
@@ -423,11 +453,12 @@ bool run_scenario(const Scenario& s, output::RunDirectory& out, const RunOptions
     const auto ce = contact_energy();
     const double stored = ce.stored, w_vehicle = ce.work_on_targets, dissipated = ce.dissipated();
     const double spring_damping = world->spring_damping_work();
-    const double err = (ke + pe + el + stored) - e0 - w_vehicle - joint_work + spring_damping + body_contact_dissipated +
-                       tethers.dissipated;
+    const double err = (ke + pe + el + stored) - e0 - w_vehicle - joint_work - joint_constraint_work + spring_damping +
+                       body_contact_dissipated + tethers.dissipated;
     e_scale = std::max({e_scale, std::abs(w_vehicle), ke});
     energy_error_abs = std::max(energy_error_abs, std::abs(err));
-    for (double v : {ke, pe, el, stored, w_vehicle, joint_work, dissipated, spring_damping, body_contact_dissipated, err})
+    for (double v : {ke, pe, el, stored, w_vehicle, joint_work, dissipated, spring_damping, body_contact_dissipated,
+                     joint_constraint_work, err})
       row.push_back(v);
     rec["energy_kinetic"].push_back(ke);
     rec["energy_error"].push_back(err);
@@ -510,6 +541,7 @@ bool run_scenario(const Scenario& s, output::RunDirectory& out, const RunOptions
           joint_work += loads[j][k] * 0.5 * (js.qdot[j][k] + js1.qdot[j][k]) * dt;
       js = std::move(js1);
       body_contact_dissipated += contact_dissipation_step();
+      joint_constraint_work += joint_constraint_work_step();
 
       const Vec3 v_head = world->linear_velocity(head);
       const Vec3 a = (v_head - v_head_prev) / dt;
@@ -572,9 +604,10 @@ bool run_scenario(const Scenario& s, output::RunDirectory& out, const RunOptions
   sm["energy_error_max"] = energy_error_max;
   sm["energy_error_max_J"] = energy_error_abs;
   sm["energy_error_note"] =
-      "max over time of |E - E0 - W_vehicle - W_joints + D_springs + D_contacts,est| / max over time of (vehicle work, kinetic energy, 1 J); "
-      "D_contacts,est estimates the rigid contacts' damping and sliding friction from the reported contacts; the residual holds what the "
-      "engines dissipate without reporting it (hard joint limits, contact impulses beyond the estimate, soft-body anchors and contacts)";
+      "max over time of |E - E0 - W_vehicle - W_joints - W_constraints + D_springs + D_contacts,est + D_tethers| / max over time of (vehicle "
+      "work, kinetic energy, 1 J); W_constraints is the work of the joints' reported constraint reactions (hard limits), D_contacts,est "
+      "estimates the rigid contacts' damping and sliding friction from the reported contacts; the residual holds what is not reported "
+      "(contact impulses beyond the estimate, soft-body anchors and soft contacts)";
 
   const bool enough_head = head_t.size() >= 16;
   injury::HeadAssessment head_res;

@@ -183,10 +183,9 @@ TEST(ImpactRun, Fcr40PassiveIsPlausibleAndAgreesOnBothEngines) {
     EXPECT_GT(s["hic15"].get<double>(), 0.0);
     EXPECT_GT(s["femur_moment_peak_Nm"].get<double>(), 0.0);
     EXPECT_EQ(s["first_contact_zone"], "bumper");
-    // Energy balance (issue target 5 %, not met: 7.2 % bullet, 7.7 % ode measured; the hard joint limits' dissipation
-    // is not reported by the engines). Guards the bookkeeping: it was 14-17 % before the spring damping and the
-    // rigid contacts were counted.
-    EXPECT_LT(s["energy_error_max"].get<double>(), 0.10) << s["backend"];
+    // Energy balance within the issue's 5 % (2.7 % bullet, 2.2 % ode measured; 14-17 % before the spring damping, the
+    // rigid contacts and the joints' constraint work were counted).
+    EXPECT_LT(s["energy_error_max"].get<double>(), 0.05) << s["backend"];
     EXPECT_NEAR(s["first_contact_time_s"].get<double>(), 0.005, 2e-4);
   }
   const double hb = b.summary["head_impact_time_s"], ho = o.summary["head_impact_time_s"];
