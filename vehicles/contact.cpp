@@ -388,6 +388,20 @@ void VehicleContact::compute(double t, double h, const engine::Pose& X_WV, const
     const Kinematics kin = bodies(tg.body);
     Shape sV = tg.shape;
     sV.pose = X_VW * (kin.pose * tg.shape.pose);
+    // Depth continuity: in one call a shape can sink into a zone by no more than its points travelled relative to
+    // the vehicle since the previous call (centre travel + rotation x bounding radius), twice that for safety, plus
+    // 0.5 mm. A deeper jump is a shape reaching the zone's slab from its side (a box corner crossing the slab's end,
+    // a shape coming from a neighbouring zone's region); without the limit its full depth acted at once (measured:
+    // the AM50 pelvis box 0.196 m deep into the SUV's bonnet leading edge, the spoiler at 217 kN, in one step at
+    // 50 km/h). The force then builds up over the following steps instead.
+    if (target_prev_.size() != targets_.size()) target_prev_.assign(targets_.size(), {});
+    double travel = std::numeric_limits<double>::infinity();
+    if (target_prev_[i].valid) {
+      const engine::Pose& P0 = target_prev_[i].X_VS;
+      travel = (sV.pose.position - P0.position).norm() +
+               sV.pose.orientation.angularDistance(P0.orientation) * bounding_radius(sV);
+    }
+    target_prev_[i] = {true, sV.pose};
     for (std::size_t zi = 0; zi < model_.zones.size(); ++zi) {
       const int z = static_cast<int>(zi);
       Pair& pr = pairs_[pair(z, static_cast<int>(i))];
@@ -414,6 +428,7 @@ void VehicleContact::compute(double t, double h, const engine::Pose& X_WV, const
       const engine::Vec3 v_v = vehicle.point_velocity(c.point_W);
       const engine::Vec3 v_rel = v_t - v_v;
       c.rate = -c.normal_W.dot(v_rel);
+      c.penetration = std::min(c.penetration, (pr.active ? pr.delta : 0.0) + 2.0 * travel + 5.0e-4);
       c.q_elastic = elastic_q(law, pr.state, c.penetration);
       const double q = std::max(0.0, c.q_elastic + law.damping * c.rate);
       c.q_damping = q - c.q_elastic;

@@ -180,6 +180,12 @@ class VehicleContact {
   VehicleModel model_;
   std::vector<ContactTarget> targets_;
   std::vector<Pair> pairs_;
+  /// Per target: its shape pose in V at the previous compute() (for the depth-continuity limit), if any.
+  struct TargetPrev {
+    bool valid = false;
+    engine::Pose X_VS;
+  };
+  std::vector<TargetPrev> target_prev_;
   std::vector<ContactPoint> contacts_;
   std::vector<ZoneReport> zones_;
   std::vector<FirstContact> body_first_;  ///< indexed by BodyId::value

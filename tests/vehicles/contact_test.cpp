@@ -348,6 +348,34 @@ TEST(VehicleContact, HysteresisEnergyOfAQuasiStaticCycle) {
   EXPECT_DOUBLE_EQ(e.damping, 0.0);
 }
 
+// Depth continuity: a sphere behind the roof line slides 21 mm over the roof's free end into the zone's slab. The
+// geometry puts it 80 mm deep at once; the contact lets it sink by no more than twice its travel plus 0.5 mm per call
+// (42.5 mm), then 0.5 mm per call while it stays put, so the force builds up instead of jumping.
+TEST(VehicleContact, DepthCannotJumpFurtherThanTheShapeTravelled) {
+  const VehicleModel m = simple_model();
+  const double r = 0.05;
+  Held held;
+  VehicleContact vc(m, {{BodyId{1}, sphere(r, Vec3::Zero()), "ball"}});
+  const auto query = [&](BodyId) { return Kinematics{held.pose, held.v, Vec3::Zero(), held.mass}; };
+  const auto roof_depth = [&]() {
+    for (const auto& cp : vc.contacts())
+      if (m.zones[static_cast<std::size_t>(cp.zone)].name == "roof") return cp.penetration;
+    return 0.0;
+  };
+  held.pose = Pose::from(Vec3(2.52, 0.0, 1.27));
+  ASSERT_FALSE(penetrate(m, 3, sphere(r, held.pose.position)).has_value());  // beyond the free end
+  vc.compute(0.0, 1e-4, Pose{}, Kinematics{}, query);
+  EXPECT_EQ(roof_depth(), 0.0);
+  held.pose = Pose::from(Vec3(2.499, 0.0, 1.27));
+  const auto geometric = penetrate(m, 3, sphere(r, held.pose.position));
+  ASSERT_TRUE(geometric.has_value());
+  EXPECT_NEAR(geometric->delta, 0.08, 1e-12);
+  vc.compute(1e-4, 1e-4, Pose{}, Kinematics{}, query);
+  EXPECT_NEAR(roof_depth(), 2.0 * 0.021 + 5e-4, 1e-12);
+  vc.compute(2e-4, 1e-4, Pose{}, Kinematics{}, query);
+  EXPECT_NEAR(roof_depth(), 2.0 * 0.021 + 1e-3, 1e-12);
+}
+
 TEST(VehicleContact, StabilityAndTargetValidation) {
   const auto m = simple_model(0.3, 500.0);
   VehicleContact vc(m, {{BodyId{0}, sphere(0.05, Vec3::Zero()), "s"}});
