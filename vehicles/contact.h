@@ -6,7 +6,9 @@
 // pair the deepest penetration of the shape below the zone surface is found over the zone's features: its
 // segments (the slab perpendicular to each segment) and its convex vertices (rounded corners between segments).
 // One contact per (zone, shape), the deepest feature; penetration is a depth below the surface, so a body moving
-// fast into the zone keeps a growing depth (no tunnelling) as long as it stays within the thickness.
+// fast into the zone keeps a growing depth (no tunnelling) as long as it stays within the thickness. In one
+// compute() the depth grows by at most twice the shape's travel relative to the vehicle plus 0.5 mm (a shape that
+// reaches a zone's slab from its side would otherwise start at its full depth; docs/vehicles.md, "Depth continuity").
 //  * sphere and capsule: exact (sphere-swept point / segment against the extruded strip);
 //  * ellipsoid: exact analytic support point (the engine builds ellipsoids as 162-point hulls; the surfaces
 //    differ by < 1.6 % in volume);
