@@ -166,7 +166,7 @@ SoftLegs add_soft_legs(engine::World& world, const AssembledBody& body, const So
           "add_soft_legs: segment '{}' has {:g} kg, the plan {:g} kg: assemble plan.model", m.segments[i].name,
           m.segments[i].mass, plan.model.segments[i].mass);
   const std::vector<bodies::Pose> poses = segment_poses(world, body);
-  const auto pick = [&](const NodeSet& set, int node, const Vec3& x) {
+  const auto pick = [&](const NodeSet& set, const Vec3& x) {
     const auto segs = frame_segments(m, set.frame);
     int best = segs.front();
     double dmin = std::numeric_limits<double>::infinity();
@@ -179,7 +179,6 @@ SoftLegs add_soft_legs(engine::World& world, const AssembledBody& body, const So
         best = i;
       }
     }
-    (void)node;
     return body.bodies[static_cast<std::size_t>(best)];
   };
   SoftLegs out;
@@ -189,7 +188,7 @@ SoftLegs add_soft_legs(engine::World& world, const AssembledBody& body, const So
     d.anchors.clear();
     for (const NodeSet* set : {&plan.bodies[k].origin, &plan.bodies[k].insertion})
       for (std::size_t i = 0; i < set->nodes.size(); ++i)
-        d.anchors.push_back({set->nodes[i], pick(*set, set->nodes[i], set->positions[i])});
+        d.anchors.push_back({set->nodes[i], pick(*set, set->positions[i])});
     // the collision group of the muscle's leg (the filter of its femur's first piece)
     const int femur = m.segment_index(std::string("femur_") + v.side + "_1");
     check(femur >= 0, "add_soft_legs: body model '{}' has no segment 'femur_{}_1'", m.name, v.side);
@@ -264,12 +263,17 @@ void apply_tethers(engine::World& world, const AssembledBody& body, const SoftLe
     x[k] = world.node_positions(legs.ids[k]);
     v[k] = world.node_velocities(legs.ids[k]);
   }
+  // one state query per segment (not per link: about 3 800 links share a few dozen segments)
+  std::vector<engine::BodyState> seg(body.bodies.size());
+  for (std::size_t g = 0; g < body.bodies.size(); ++g) seg[g] = world.body_state(body.bodies[g]);
   double stored = 0.0, power = 0.0;
   for (const auto& l : t.links) {
     const engine::BodyId b = body.bodies[static_cast<std::size_t>(l.segment)];
-    const Vec3 target = world.pose(b).transform(l.local);
+    const engine::BodyState& sb = seg[static_cast<std::size_t>(l.segment)];
+    const Vec3 target = sb.pose.transform(l.local);
+    const Vec3 v_target = sb.linear_velocity + sb.angular_velocity.cross(target - sb.pose.position);  // World::point_velocity
     const Vec3 d = target - x[static_cast<std::size_t>(l.soft)][static_cast<std::size_t>(l.node)];
-    const Vec3 dv = world.point_velocity(b, target) - v[static_cast<std::size_t>(l.soft)][static_cast<std::size_t>(l.node)];
+    const Vec3 dv = v_target - v[static_cast<std::size_t>(l.soft)][static_cast<std::size_t>(l.node)];
     const Vec3 f = l.k * d + l.c * dv;
     world.add_nodal_force(legs.ids[static_cast<std::size_t>(l.soft)], l.node, f);
     world.add_force(b, -f, target);

@@ -102,6 +102,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <set>
@@ -255,6 +256,8 @@ class StepHooks {
   virtual bool soft_pair_collides(int i, int j) const = 0;
   /// True if every pair may collide (Bullet's own soft-soft stages are used unchanged then).
   virtual bool all_soft_pairs_collide() const = 0;
+  /// False if no pair of soft bodies may collide (the soft-soft stages have nothing to do).
+  virtual bool any_soft_pair_collides() const = 0;
 };
 
 /// btDeformableMultiBodyDynamicsWorld with the step corrections of the file comment ("Step").
@@ -311,6 +314,7 @@ class PedDeformableWorld final : public btDeformableMultiBodyDynamicsWorld {
   /// inelastic impulses, up to kCcdPasses passes) for the allowed pairs only. There is no self-collision.
   void filtered_geometric_collision(btScalar h) {
     constexpr int kCcdPasses = 5;  // btDeformableMultiBodyDynamicsWorld's default m_ccdIterations
+    if (!hooks_->any_soft_pair_collides()) return;
     btSoftBodyArray& sb = getSoftBodyArray();
     // Broad phase: only allowed pairs whose boxes swept over the step (plus both margins) overlap are collided,
     // and only their bodies' trees are refitted.
@@ -918,6 +922,9 @@ class BulletWorld final : public World, private StepHooks {
         if (!((soft_[i].filter.group & soft_[j].filter.mask) && (soft_[j].filter.group & soft_[i].filter.mask)))
           return false;
     return true;
+  }
+  bool any_soft_pair_collides() const override {  // soft_partner_ is current: update_face_trees() ran this step
+    return std::any_of(soft_partner_.begin(), soft_partner_.end(), [](char p) { return p != 0; });
   }
   bool soft_pair_collides(int i, int j) const override {
     const SoftRec& a = soft_[deformable_index_to_id(i)];
