@@ -672,6 +672,8 @@ bool run_scenario(const Scenario& s, output::RunDirectory& out, const RunOptions
     const auto& en = car->contact().energy();
     sm["contact_energy_J"] = {{"work_on_pedestrian", en.work_on_targets}, {"stored", en.stored},
                               {"hysteresis", en.hysteresis}, {"damping", en.damping}, {"friction", en.friction}};
+    sm["vehicle_contact_depth_limited"] = {{"count", car->contact().depth_limit().count},
+                                           {"max_cut_m", car->contact().depth_limit().max_cut}};
   }
 
   // Long bones: section forces, moments and strain of every named section; the struck leg's headline numbers.

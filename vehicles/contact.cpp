@@ -48,16 +48,70 @@ bool vertex_convex(const Profile& p, int k) {
 }
 
 // The part of the vertex cone at k that belongs to zone z (split at the bisector where the neighbouring edge is
-// not the zone's).
+// not the zone's; at the first profile point the underside is the first zone's, so its cone is whole).
 bool zone_vertex_cone(const Profile& p, const Zone& z, int k, Vec2& na, Vec2& nb) {
   if (k < z.first_segment || k > z.last_segment + 1) return false;
   if (!vertex_convex(p, k)) return false;
   na = normal_before(p, k);
   nb = normal_after(p, k);
   const Vec2 bis = (na + nb).normalized();
-  if (k == z.first_segment) na = bis;     // the edge before k is not this zone's
-  if (k == z.last_segment + 1) nb = bis;  // the edge after k is not this zone's
+  if (k == z.first_segment && k > 0) na = bis;  // the edge before k is not this zone's
+  if (k == z.last_segment + 1) nb = bis;        // the edge after k is not this zone's
   return true;
+}
+
+// Behind the surface the slabs of two edges that meet at a convex vertex overlap. A point there belongs to the
+// edge whose line is nearer (docs/vehicles.md, "Feature ownership"): with n_k, n_o the outward normals of edge k
+// and of its neighbour o and V the shared vertex, p belongs to k iff (n_k - n_o) . (p - V) >= 0. In front of the
+// surface the condition holds throughout edge k's slab, so it only cuts the overlap.
+struct Ownership {
+  Vec2 m = Vec2::Zero();  ///< n_k - n_o
+  Vec2 V = Vec2::Zero();  ///< the shared vertex
+};
+
+// A straight feature of a zone: one of its profile segments or, for the zone that starts at the first profile
+// point, the vehicle's underside (the floor closing edge, from `thickness` behind the first point forward to it).
+// The underside makes a shape that enters the solid from below (a foot under the spoiler) start at zero depth
+// instead of at its full depth behind the front face.
+struct Edge {
+  Vec2 P = Vec2::Zero(), t = Vec2::Zero(), n = Vec2::Zero();  ///< start, unit tangent, outward normal
+  double L = 0.0;                                             ///< length [m]
+  int segment = -1;                                           ///< profile segment; -1: the underside
+  std::array<Ownership, 2> own;
+  int n_own = 0;
+  bool owns(const Vec2& p) const {
+    for (int i = 0; i < n_own; ++i)
+      if (own[static_cast<std::size_t>(i)].m.dot(p - own[static_cast<std::size_t>(i)].V) < -1e-12) return false;
+    return true;
+  }
+};
+
+const Vec2 kUnderside(0.0, -1.0);  // outward normal of the floor closing edge
+
+// The edges of zone z: index k from first_edge(z) to z.last_segment (k = -1 is the underside).
+int first_edge(const Zone& z) { return z.first_segment == 0 ? -1 : z.first_segment; }
+Edge zone_edge(const Profile& prof, const Zone& z, int k) {
+  Edge e;
+  if (k < 0) {
+    const Vec2 p0 = prof.point(0);
+    e.L = std::min(z.thickness, prof.point(prof.point_count() - 1).x() - p0.x());
+    e.P = p0 + Vec2(e.L, 0.0);
+    e.t = Vec2(-1.0, 0.0);
+    e.n = kUnderside;
+    if (vertex_convex(prof, 0)) e.own[static_cast<std::size_t>(e.n_own++)] = {kUnderside - prof.normal(0), p0};
+    return e;
+  }
+  e.P = prof.point(k);
+  e.t = prof.tangent(k);
+  e.n = prof.normal(k);
+  e.L = prof.length(k);
+  e.segment = k;
+  if (k >= 1 && prof.convex(k))
+    e.own[static_cast<std::size_t>(e.n_own++)] = {e.n - prof.normal(k - 1), prof.point(k)};
+  if (k == 0 && vertex_convex(prof, 0)) e.own[static_cast<std::size_t>(e.n_own++)] = {e.n - kUnderside, prof.point(0)};
+  if (k + 1 <= prof.point_count() - 2 && prof.convex(k + 1))
+    e.own[static_cast<std::size_t>(e.n_own++)] = {e.n - prof.normal(k + 1), prof.point(k + 1)};
+  return e;
 }
 
 struct Core {  // sphere-swept core in V: segment a..b (a == b for spheres), radius r
@@ -88,14 +142,18 @@ std::optional<Penetration> penetrate_core(const VehicleModel& m, const Zone& z, 
     if (!best || pen.delta > best->delta) best = pen;
   };
 
-  for (int k = z.first_segment; k <= z.last_segment; ++k) {
-    const Vec2 P = prof.point(k), t = prof.tangent(k), n = prof.normal(k);
-    const double L = prof.length(k);
+  for (int k = first_edge(z); k <= z.last_segment; ++k) {
+    const Edge e = zone_edge(prof, z, k);
+    const Vec2 &P = e.P, &t = e.t, &n = e.n;
     const double d0 = n.dot(a2 - P), dd = n.dot(f2);     // signed distance of the core to the line
     const double t0 = t.dot(a2 - P), dt = t.dot(f2);
     double lo = lat_lo, hi = lat_hi;
-    clip_linear(t0, dt, 0.0, L, lo, hi);                 // within the segment's slab
+    clip_linear(t0, dt, 0.0, e.L, lo, hi);               // within the edge's slab
     clip_linear(d0, dd, r - z.thickness, 1e300, lo, hi); // within the zone's solid depth
+    for (int o = 0; o < e.n_own; ++o) {                  // the part of the slab this edge owns
+      const Ownership& w = e.own[static_cast<std::size_t>(o)];
+      clip_linear(w.m.dot(a2 - w.V), w.m.dot(f2), 0.0, 1e300, lo, hi);
+    }
     if (lo > hi) continue;
     const double s_star = (d0 + lo * dd) <= (d0 + hi * dd) ? lo : hi;  // smallest distance = deepest
     const double d_star = d0 + s_star * dd;
@@ -112,7 +170,7 @@ std::optional<Penetration> penetrate_core(const VehicleModel& m, const Zone& z, 
     Penetration pen;
     pen.delta = delta;
     pen.normal = lift(n);
-    pen.segment = k;
+    pen.segment = e.segment;
     pen.surface = lift(core_app - d_app * n);
     pen.application = lift(core_app - 0.5 * (r + d_app) * n);
     finish(pen, plo, phi, s_app);
@@ -157,6 +215,7 @@ struct SupportShape {
   const Shape* s;
   engine::Pose X;  // X_VS
   std::vector<Vec3> vertices;  // polytopes: in V
+  std::vector<Vec2> hull;      // polytopes: convex hull of the vertices projected on the x-z plane, anticlockwise
 
   Vec3 support(const Vec3& dir) const {
     const Vec3 u = X.orientation.conjugate() * dir;
@@ -182,6 +241,24 @@ struct SupportShape {
   }
 };
 
+// Anticlockwise convex hull of points in the plane (monotone chain; collinear points dropped).
+std::vector<Vec2> convex_hull(std::vector<Vec2> p) {
+  std::sort(p.begin(), p.end(), [](const Vec2& a, const Vec2& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+  if (p.size() < 3) return p;
+  std::vector<Vec2> h(2 * p.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    while (k >= 2 && cross2(h[k - 1] - h[k - 2], p[i] - h[k - 2]) <= 0.0) --k;
+    h[k++] = p[i];
+  }
+  for (std::size_t i = p.size() - 1, lower = k + 1; i-- > 0;) {
+    while (k >= lower && cross2(h[k - 1] - h[k - 2], p[i] - h[k - 2]) <= 0.0) --k;
+    h[k++] = p[i];
+  }
+  h.resize(k - 1);
+  return h;
+}
+
 std::optional<Penetration> penetrate_support(const VehicleModel& m, const Zone& z, const SupportShape& sh) {
   const Profile& prof = m.profile;
   const auto [ylo, yhi] = sh.lateral();
@@ -190,15 +267,16 @@ std::optional<Penetration> penetrate_support(const VehicleModel& m, const Zone& 
   const bool polytope = sh.s->type != ShapeType::ellipsoid;
   std::optional<Penetration> best;
 
-  // Application point: depth-weighted centroid of penetrating vertices (polytopes) or the support point.
-  auto place = [&](Penetration& pen, const Vec3& deepest, const Vec2& n, const Vec2& P) {
+  // Application point: depth-weighted centroid of the penetrating vertices that `counts` (polytopes) or the
+  // deepest point.
+  auto place = [&](Penetration& pen, const Vec3& deepest, const Vec2& n, const Vec2& P, const auto& counts) {
     Vec3 app = deepest;
     if (polytope) {
       double wsum = 0.0;
       Vec3 acc = Vec3::Zero();
       for (const auto& v : sh.vertices) {
         const double dep = -n.dot(xz(v) - P);
-        if (dep > 0.0) wsum += dep, acc += dep * v;
+        if (dep > 0.0 && counts(v)) wsum += dep, acc += dep * v;
       }
       if (wsum > 0.0) app = acc / wsum;
     }
@@ -211,30 +289,64 @@ std::optional<Penetration> penetrate_support(const VehicleModel& m, const Zone& 
     pen.width = width;
   };
 
-  for (int k = z.first_segment; k <= z.last_segment; ++k) {
-    const Vec2 P = prof.point(k), t = prof.tangent(k), n = prof.normal(k);
-    const Vec3 p = sh.support(-lift(n));
-    const Vec2 p2 = xz(p);
-    const double delta = -n.dot(p2 - P);
-    if (delta <= 0.0 || delta > z.thickness) continue;
-    const double tau = t.dot(p2 - P);
-    if (tau < 0.0 || tau > prof.length(k)) continue;
-    if (!prof.inside(p2)) continue;
+  for (int k = first_edge(z); k <= z.last_segment; ++k) {
+    const Edge e = zone_edge(prof, z, k);
+    // A point counts for edge k when it is in the edge's slab, owned by it, within the zone's thickness and
+    // inside the solid.
+    auto counts = [&](const Vec3& p) {
+      const Vec2 p2 = xz(p);
+      const double delta = -e.n.dot(p2 - e.P), tau = e.t.dot(p2 - e.P);
+      return delta > 0.0 && delta <= z.thickness && tau >= 0.0 && tau <= e.L && e.owns(p2) && prof.inside(p2);
+    };
+    // Deepest counting point: the support point for the ellipsoid, the deepest counting vertex for polytopes.
+    std::optional<Vec3> deepest;
+    double delta = 0.0;
+    if (polytope) {
+      for (const auto& v : sh.vertices) {
+        const double d = -e.n.dot(xz(v) - e.P);
+        if (d > delta && counts(v)) delta = d, deepest = v;
+      }
+    } else {
+      const Vec3 p = sh.support(-lift(e.n));
+      if (counts(p)) delta = -e.n.dot(xz(p) - e.P), deepest = p;
+    }
+    if (!deepest) continue;
     Penetration pen;
     pen.delta = delta;
-    pen.normal = lift(n);
-    pen.segment = k;
-    place(pen, p, n, P);
+    pen.normal = lift(e.n);
+    pen.segment = e.segment;
+    place(pen, *deepest, e.n, e.P, counts);
     if (!best || pen.delta > best->delta) best = pen;
   }
+
+  // Convex vertices of the zone pressing into the shape. Direction u (the push on the shape, within the vertex's
+  // cone of outward normals): for a polytope, the outward normal of the nearest edge of its x-z hull if the vertex
+  // lies inside the hull (the exact penetration direction of a point in a convex polygon, continuous with the
+  // edges' depths at the cone's sides), clamped to the cone; for the ellipsoid, the direction from the vertex to
+  // its centre (exact for a sphere). Depth: how far the shape's extent along -u passes the vertex.
   const Vec2 c2 = xz(sh.X.position);
   for (int k = z.first_segment; k <= z.last_segment + 1; ++k) {
     Vec2 na, nb;
     if (!zone_vertex_cone(prof, z, k, na, nb)) continue;
     const Vec2 v = prof.point(k);
-    const Vec2 rel = c2 - v;
-    const Vec2 u = rel.norm() > 1e-12 ? Vec2(rel.normalized()) : Vec2((na + nb).normalized());
-    if (!in_cone(u, na, nb)) continue;
+    Vec2 u;
+    if (polytope) {
+      const auto& H = sh.hull;
+      double dmin = std::numeric_limits<double>::infinity();
+      for (std::size_t i = 0; i < H.size(); ++i) {
+        const Vec2 a = H[i], b = H[(i + 1) % H.size()];
+        const Vec2 ed = (b - a).normalized();
+        const Vec2 out(ed.y(), -ed.x());  // outward normal of an anticlockwise hull edge
+        const double d = -out.dot(v - a);  // > 0 inside
+        if (d < dmin) dmin = d, u = -out;
+      }
+      if (!(dmin > 0.0)) continue;  // the vertex is not inside the shape's outline
+      if (!in_cone(u, na, nb)) u = u.dot(na) >= u.dot(nb) ? na : nb;
+    } else {
+      const Vec2 rel = c2 - v;
+      u = rel.norm() > 1e-12 ? Vec2(rel.normalized()) : Vec2((na + nb).normalized());
+      if (!in_cone(u, na, nb)) continue;
+    }
     const Vec3 p = sh.support(-lift(u));
     const double delta = -u.dot(xz(p) - v);
     if (delta <= 0.0 || delta > z.thickness) continue;
@@ -242,7 +354,7 @@ std::optional<Penetration> penetrate_support(const VehicleModel& m, const Zone& 
     pen.delta = delta;
     pen.normal = lift(u);
     pen.vertex = k;
-    place(pen, p, u, v);
+    place(pen, p, u, v, [](const Vec3&) { return true; });
     if (!best || pen.delta > best->delta) best = pen;
   }
   return best;
@@ -322,12 +434,17 @@ std::optional<Penetration> penetrate(const VehicleModel& m, int zone, const Shap
       return penetrate_core(m, z, {X.position - half, X.position + half, s.radius});
     }
     case ShapeType::ellipsoid:
-      return penetrate_support(m, z, SupportShape{&s, X, {}});
+      return penetrate_support(m, z, SupportShape{&s, X, {}, {}});
     case ShapeType::box:
     case ShapeType::convex_hull: {
-      SupportShape sh{&s, X, {}};
+      SupportShape sh{&s, X, {}, {}};
       const auto local = s.type == ShapeType::box ? box_corners(s.half_extents) : s.points;
-      for (const auto& p : local) sh.vertices.push_back(X.transform(p));
+      std::vector<Vec2> proj;
+      for (const auto& p : local) {
+        sh.vertices.push_back(X.transform(p));
+        proj.push_back(xz(sh.vertices.back()));
+      }
+      sh.hull = convex_hull(std::move(proj));
       return penetrate_support(m, z, sh);
     }
   }
@@ -388,12 +505,13 @@ void VehicleContact::compute(double t, double h, const engine::Pose& X_WV, const
     const Kinematics kin = bodies(tg.body);
     Shape sV = tg.shape;
     sV.pose = X_VW * (kin.pose * tg.shape.pose);
-    // Depth continuity: in one call a shape can sink into a zone by no more than its points travelled relative to
-    // the vehicle since the previous call (centre travel + rotation x bounding radius), twice that for safety, plus
-    // 0.5 mm. A deeper jump is a shape reaching the zone's slab from its side (a box corner crossing the slab's end,
-    // a shape coming from a neighbouring zone's region); without the limit its full depth acted at once (measured:
-    // the AM50 pelvis box 0.196 m deep into the SUV's bonnet leading edge, the spoiler at 217 kN, in one step at
-    // 50 km/h). The force then builds up over the following steps instead.
+    // Depth continuity: in one call a shape's depth in a zone can exceed its largest depth in any zone at the
+    // previous call by no more than its points travelled relative to the vehicle (centre travel + rotation x
+    // bounding radius), twice that for safety, plus 0.5 mm. The depth to the surface is continuous (feature
+    // ownership, the underside), and a shape passing from one zone to the next at depth keeps its depth; a deeper
+    // jump is a shape reaching a zone's solid from its side. Before the features had owners the AM50 pelvis box
+    // went 0.196 m deep into the SUV's bonnet leading edge in one step at 50 km/h (spoiler at 217 kN); the limit
+    // makes such a force build up over the following steps instead.
     if (target_prev_.size() != targets_.size()) target_prev_.assign(targets_.size(), {});
     double travel = std::numeric_limits<double>::infinity();
     if (target_prev_[i].valid) {
@@ -402,6 +520,11 @@ void VehicleContact::compute(double t, double h, const engine::Pose& X_WV, const
                sV.pose.orientation.angularDistance(P0.orientation) * bounding_radius(sV);
     }
     target_prev_[i] = {true, sV.pose};
+    double prev_depth = 0.0;  // the shape's largest depth in any zone at the previous call
+    for (std::size_t zi = 0; zi < model_.zones.size(); ++zi) {
+      const Pair& pr = pairs_[pair(static_cast<int>(zi), static_cast<int>(i))];
+      if (pr.active) prev_depth = std::max(prev_depth, pr.delta);
+    }
     for (std::size_t zi = 0; zi < model_.zones.size(); ++zi) {
       const int z = static_cast<int>(zi);
       Pair& pr = pairs_[pair(z, static_cast<int>(i))];
@@ -428,7 +551,12 @@ void VehicleContact::compute(double t, double h, const engine::Pose& X_WV, const
       const engine::Vec3 v_v = vehicle.point_velocity(c.point_W);
       const engine::Vec3 v_rel = v_t - v_v;
       c.rate = -c.normal_W.dot(v_rel);
-      c.penetration = std::min(c.penetration, (pr.active ? pr.delta : 0.0) + 2.0 * travel + 5.0e-4);
+      const double limit = prev_depth + 2.0 * travel + 5.0e-4;
+      if (c.penetration > limit) {
+        ++depth_limit_.count;
+        depth_limit_.max_cut = std::max(depth_limit_.max_cut, c.penetration - limit);
+        c.penetration = limit;
+      }
       c.q_elastic = elastic_q(law, pr.state, c.penetration);
       const double q = std::max(0.0, c.q_elastic + law.damping * c.rate);
       c.q_damping = q - c.q_elastic;

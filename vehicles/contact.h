@@ -4,18 +4,22 @@
 // Geometry (docs/vehicles.md, "Contact detection"): each zone is a strip of the side profile (its segments)
 // extruded over the zone's lateral range, backed by a solid of the zone's thickness. For every (zone, shape)
 // pair the deepest penetration of the shape below the zone surface is found over the zone's features: its
-// segments (the slab perpendicular to each segment) and its convex vertices (rounded corners between segments).
-// One contact per (zone, shape), the deepest feature; penetration is a depth below the surface, so a body moving
-// fast into the zone keeps a growing depth (no tunnelling) as long as it stays within the thickness. In one
-// compute() the depth grows by at most twice the shape's travel relative to the vehicle plus 0.5 mm (a shape that
-// reaches a zone's slab from its side would otherwise start at its full depth; docs/vehicles.md, "Depth continuity").
+// segments (the slab perpendicular to each segment), its convex vertices (rounded corners between segments) and,
+// for the zone at the bottom of the front, the vehicle's underside. Behind the surface a point belongs to the
+// nearer of two segments that meet at a convex vertex (feature ownership), so the depth of a point inside the
+// solid is its distance to the surface, continuous across segments and zones. One contact per (zone, shape), the
+// deepest feature; penetration is a depth below the surface, so a body moving fast into the zone keeps a growing
+// depth (no tunnelling) as long as it stays within the thickness. In one compute() a shape's depth in a zone grows
+// by at most twice its travel relative to the vehicle plus 0.5 mm beyond its largest depth in any zone at the
+// previous call (a safety net for a shape that reaches a zone's solid from its side; docs/vehicles.md, "Depth
+// continuity"; depth_limit() counts the cuts).
 //  * sphere and capsule: exact (sphere-swept point / segment against the extruded strip);
 //  * ellipsoid: exact analytic support point (the engine builds ellipsoids as 162-point hulls; the surfaces
 //    differ by < 1.6 % in volume);
-//  * box and convex hull: support point over the vertices; the force acts at the depth-weighted centroid of the
-//    penetrating vertices.
-// Vertices of non-sphere-swept shapes use the direction from the vertex to the shape centre as normal
-// (approximate; exact for spheres).
+//  * box and convex hull: the deepest vertex the feature owns; the force acts at the depth-weighted centroid of
+//    the feature's penetrating vertices. A profile vertex inside the shape's x-z outline pushes along the
+//    outward normal of the outline's nearest edge (clamped to the vertex's cone of normals).
+// The ellipsoid at a profile vertex uses the direction from the vertex to its centre (exact for spheres).
 //
 // Contact width w (the unit of the zone law, contact_law.h): for spheres and capsules the lateral (y_V) extent of
 // the penetrating part of the core plus the diameter 2r; for the other shapes the lateral extent of the whole
@@ -61,7 +65,7 @@ struct Penetration {
   Vec3 normal = Vec3::Zero();       ///< outward zone normal in V (y component 0)
   Vec3 surface = Vec3::Zero();      ///< point of the zone surface under the contact [m]
   Vec3 application = Vec3::Zero();  ///< force application point (middle of the overlap) [m]
-  int segment = -1;                 ///< profile segment of the feature (-1 for a vertex)
+  int segment = -1;                 ///< profile segment of the feature (-1 for a vertex or the underside)
   int vertex = -1;                  ///< profile vertex of the feature (-1 for a segment)
 };
 
@@ -157,6 +161,13 @@ class VehicleContact {
   /// First contact of any shape of body b.
   FirstContact first_contact(engine::BodyId b) const;
   const ContactEnergy& energy() const { return energy_; }
+  /// How often the depth-continuity limit cut a contact's depth since the start, and the largest cut [m] (a
+  /// diagnostic: a shape that reaches a zone's solid from its side; docs/vehicles.md, "Depth continuity").
+  struct DepthLimit {
+    long count = 0;
+    double max_cut = 0.0;
+  };
+  const DepthLimit& depth_limit() const { return depth_limit_; }
   /// Hysteresis state of a (zone, target) pair.
   const LawState& law_state(int zone, int target) const { return pairs_[pair(zone, target)].state; }
 
@@ -192,6 +203,7 @@ class VehicleContact {
   std::vector<ZoneReport> zones_;
   std::vector<FirstContact> body_first_;  ///< indexed by BodyId::value
   ContactEnergy energy_;
+  DepthLimit depth_limit_;
   struct Applied {  ///< a load of the last compute(), for the exact work at the next one
     engine::BodyId body;
     engine::Vec3 force = engine::Vec3::Zero();     ///< on the target [N]

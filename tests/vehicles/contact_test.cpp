@@ -151,6 +151,49 @@ TEST(Penetration, ZoneBoundaryCornerGoesToExactlyOneZone) {
   }
 }
 
+TEST(Penetration, BehindAConvexCornerAPointBelongsToTheNearerSurface) {
+  const auto m = simple_model();
+  // Inside the solid near the BLE corner (0, 0.6), within both the bumper face's slab (x = 0, normal -x, z <= 0.6)
+  // and the BLE's (45 deg, x + z >= 0.6): the sphere centre is 0.05 m behind the bumper face and 0.0636 m behind
+  // the BLE line, so it is the bumper's alone (before the features had owners the BLE also took it, 0.1136 deep).
+  const Vec3 c(0.05, 0.0, 0.56);
+  const auto t = touching(m, sphere(0.05, c));
+  ASSERT_EQ(t.size(), 1u);
+  EXPECT_EQ(t[0].first, 0);
+  EXPECT_EQ(t[0].second.segment, 1);
+  EXPECT_NEAR(t[0].second.delta, 0.05 + 0.05, 1e-12);
+  // A box there: all its vertices are nearer the bumper face; its depth is the deepest vertex's behind that face,
+  // not the 0.078 m its lower rear corner has behind the BLE line.
+  const auto tb = touching(m, box({0.01, 0.01, 0.01}, c));
+  ASSERT_EQ(tb.size(), 1u);
+  EXPECT_EQ(tb[0].first, 0);
+  EXPECT_NEAR(tb[0].second.delta, 0.06, 1e-12);
+}
+
+TEST(Penetration, DepthIsContinuousAlongAPathBehindTheSurface) {
+  // A sphere and a box moved inside the solid from behind the bumper face to under the bonnet, past the convex
+  // corners of the BLE: the deepest penetration over all zones changes by no more than the distance moved
+  // (the signed distance to the surface is 1-Lipschitz). Before the features had owners the bumper face's slab
+  // gave the full depth behind its line to points under the BLE (a 0.1 m jump at the slab's end).
+  const auto m = simple_model();
+  const Vec3 a(0.05, 0.0, 0.45), b(0.4, 0.0, 0.7);
+  for (const bool use_box : {false, true}) {
+    double prev = -1.0;
+    const int n = 2000;
+    for (int i = 0; i <= n; ++i) {
+      const Vec3 c = a + (b - a) * (static_cast<double>(i) / n);
+      const Shape s = use_box ? box({0.03, 0.04, 0.02}, c) : sphere(0.05, c);
+      double deepest = 0.0;
+      for (const auto& [z, p] : touching(m, s)) deepest = std::max(deepest, p.delta);
+      ASSERT_GT(deepest, 0.0) << (use_box ? "box " : "sphere ") << i;
+      if (prev >= 0.0) {
+        EXPECT_LE(std::abs(deepest - prev), (b - a).norm() / n + 1e-12) << (use_box ? "box " : "sphere ") << i;
+      }
+      prev = deepest;
+    }
+  }
+}
+
 TEST(Penetration, CapsuleWidthFollowsItsLateralExtentAndTheZoneEdge) {
   const auto m = simple_model();
   // Lying across the bonnet (axis along y): width = length + 2r.
@@ -205,15 +248,61 @@ TEST(Penetration, EllipsoidAndBoxUseTheirSupportPoints) {
 
 TEST(Penetration, ZoneSolidEndsAtItsThicknessAndOnlyInsideTheVehicle) {
   // 400 mm below the bonnet surface, deeper than the 300 mm zone: not a bonnet contact.
-  EXPECT_TRUE(touching(simple_model(0.3), sphere(0.05, {0.7, 0.0, 0.45})).empty());
-  // With a 1 m thick zone the same sphere is inside the bonnet's solid: contact.
-  // (So thick that the bumper face's slab reaches it too: zones that thick overlap inside the vehicle.)
-  const auto deep = touching(simple_model(1.0), sphere(0.05, {0.7, 0.0, 0.45}));
-  ASSERT_EQ(deep.size(), 2u);
-  EXPECT_EQ(deep[1].first, 1);
-  EXPECT_NEAR(deep[1].second.delta, 0.4, 1e-12);
+  EXPECT_TRUE(touching(simple_model(0.3), sphere(0.05, {1.15, 0.0, 0.45})).empty());
+  // With a 1 m thick zone the same sphere is inside the bonnet's solid: contact, the bonnet's alone (the bumper
+  // face is 1.15 m away, the underside reaches 1 m behind the front).
+  const auto deep = touching(simple_model(1.0), sphere(0.05, {1.15, 0.0, 0.45}));
+  ASSERT_EQ(deep.size(), 1u);
+  EXPECT_EQ(deep[0].first, 1);
+  EXPECT_NEAR(deep[0].second.delta, 0.4, 1e-12);
   // Under the car (below the floor) the bonnet's slab is not the vehicle: no contact even when thick.
   EXPECT_TRUE(touching(simple_model(1.0), sphere(0.05, {0.7, 0.0, 0.1})).empty());
+}
+
+TEST(Penetration, TheFirstZoneOwnsTheUndersideSoAShapeFromBelowStartsAtZeroDepth) {
+  // The floor of the simple front is at z = 0.2 (its first point); the front zone (300 mm thick) owns the
+  // underside from x = 0.1 to 0.4. A sphere rising into it from below: depth = its height above the floor
+  // line, pushing down, growing from zero (before the underside existed it met the spoiler face's full depth of
+  // about 0.2 m at once).
+  const auto m = simple_model();
+  const auto t = touching(m, sphere(0.05, {0.3, 0.0, 0.22}));
+  ASSERT_EQ(t.size(), 1u);
+  EXPECT_EQ(t[0].first, 0);
+  EXPECT_EQ(t[0].second.segment, -1);
+  EXPECT_EQ(t[0].second.vertex, -1);
+  EXPECT_NEAR(t[0].second.delta, 0.07, 1e-12);
+  EXPECT_NEAR(t[0].second.normal.z(), -1.0, 1e-12);
+  double prev = 0.0;
+  for (double z = 0.1; z <= 0.3; z += 0.001) {
+    double deepest = 0.0;
+    for (const auto& [zone, p] : touching(m, sphere(0.05, {0.3, 0.0, z}))) deepest = std::max(deepest, p.delta);
+    EXPECT_LE(std::abs(deepest - prev), 0.001 + 1e-12) << z;
+    prev = deepest;
+  }
+  // Under the bonnet, beyond the underside's reach: only the bonnet's solid (the 1 m sphere test above).
+  EXPECT_TRUE(touching(m, sphere(0.05, {0.7, 0.0, 0.22})).empty());
+}
+
+TEST(Penetration, AProfileCornerInsideABoxPushesAlongTheNearestFace) {
+  // The rounded corner (0.2, 0.8) between the BLE (45 deg) and the flat bonnet pokes 10 mm into the bottom face of
+  // a box tilted by 20 deg (face normal within the corner's cone) and shifted 50 mm along that face; no box vertex
+  // is inside the vehicle. The push is along the face normal and the depth is the corner's distance to the face:
+  // exact, whereas the direction from the corner to the box centre (the previous rule) is 20 deg off.
+  const auto m = simple_model();
+  const double th = -20.0 * M_PI / 180.0;
+  const ped::engine::Quat q(Eigen::AngleAxisd(th, Vec3::UnitY()));
+  const Vec3 u = q * Vec3::UnitZ();   // the face's inward normal = the push, (-sin 20, 0, cos 20)
+  const Vec3 ex = q * Vec3::UnitX();  // along the face
+  const Vec3 c = Vec3(0.2, 0.0, 0.8) + (0.05 - 0.01) * u + 0.05 * ex;
+  Shape b = box({0.1, 0.1, 0.05}, c);
+  b.pose = Pose::from(c, q);
+  const auto t = touching(m, b);
+  ASSERT_EQ(t.size(), 1u);
+  EXPECT_EQ(t[0].first, 1);
+  EXPECT_EQ(t[0].second.vertex, 3);
+  EXPECT_NEAR(t[0].second.delta, 0.01, 1e-12);
+  EXPECT_NEAR(t[0].second.normal.x(), u.x(), 1e-12);
+  EXPECT_NEAR(t[0].second.normal.z(), u.z(), 1e-12);
 }
 
 TEST(VehicleContact, SpherePressedIntoEachZoneGivesTheLoadingCurve) {
