@@ -20,6 +20,7 @@
 #include "bodies/measure.h"
 #include "bodies/posture.h"
 #include "bodies/soft/body_muscles.h"
+#include "bodies/soft/tet_mesh.h"
 #include "engine/core/csv.h"
 #include "engine/core/error.h"
 #include "engine/core/units.h"
@@ -56,19 +57,72 @@ engine::Quat vehicle_orientation(bool struck_right) {
   return engine::Quat(R).normalized();
 }
 
-/// True if any pedestrian shape touches any zone with the vehicle frame at X_WV.
-bool touches(const vehicles::VehicleModel& car, const engine::World& world, const std::vector<engine::BodyId>& bodies,
-             const engine::Pose& X_WV) {
-  const engine::Pose X_VW = X_WV.inverse();
-  for (engine::BodyId b : bodies) {
-    const engine::Pose X_WB = world.pose(b);
-    for (const auto& shape : world.body_desc(b).shapes) {
-      engine::Shape in_V = shape;
-      in_V.pose = X_VW * X_WB * shape.pose;
-      for (int z = 0; z < static_cast<int>(car.zones.size()); ++z)
-        if (vehicles::penetrate(car, z, in_V)) return true;
+/// What the vehicle can touch: rigid shapes and soft bodies' surface nodes.
+struct VehicleTargets {
+  std::vector<vehicles::ContactTarget> rigid;
+  std::vector<vehicles::SoftContactTarget> soft;
+  int bone_radius_pieces = 0;  ///< long-bone piece capsules at bone radius + cover (soft muscles)
+  std::size_t soft_surface_nodes = 0;
+};
+
+/// Every collision shape of the body; with soft leg muscles the femur and tibia pieces' capsules (which carry the
+/// flesh radius for the engine's own contacts) are replaced by capsules of the bone's periosteal radius (the
+/// largest outer semi-axis of the bone's sections, data/injury/bone.yaml) plus `bone_cover`, and every soft body
+/// is a node-contact target with its boundary triangles (docs/vehicles.md, "Soft bodies").
+VehicleTargets vehicle_targets(const engine::World& world, const bodies::AssembledBody& body,
+                               const bodies::soft::SoftLegs& soft, double bone_cover) {
+  VehicleTargets out;
+  std::map<std::string, double> bone_radius;  // bone ("femur_r") -> periosteal radius [m]
+  for (const auto& sec : body.model.sections) {
+    const std::string& bone = body.model.springs[static_cast<std::size_t>(sec.spring)].bone;
+    bone_radius[bone] = std::max(bone_radius[bone], std::max(sec.geometry.a_m, sec.geometry.b_m));
+  }
+  for (std::size_t i = 0; i < body.bodies.size(); ++i) {
+    const engine::BodyId b = body.bodies[i];
+    const auto& desc = world.body_desc(b);
+    const auto& seg = body.model.segments[i];
+    for (std::size_t k = 0; k < desc.shapes.size(); ++k) {
+      engine::Shape sh = desc.shapes[k];
+      if (!soft.ids.empty() && !seg.bone.empty() && sh.type == engine::ShapeType::capsule && bone_radius.count(seg.bone)) {
+        sh.radius = std::min(sh.radius, bone_radius[seg.bone] + bone_cover);
+        ++out.bone_radius_pieces;
+      }
+      out.rigid.push_back({b, sh, fmt::format("{}/{}", desc.name, k)});
     }
   }
+  for (std::size_t k = 0; k < soft.ids.size(); ++k) {
+    const auto& d = world.soft_body_desc(soft.ids[k]);
+    vehicles::SoftContactTarget t;
+    t.body = soft.ids[k];
+    t.name = soft.names[k];
+    t.surface = bodies::soft::boundary_triangles(d.tets);
+    t.node_mass = d.node_mass;
+    t.rest_nodes = d.nodes;
+    std::vector<char> on(d.nodes.size(), 0);
+    for (const auto& tri : t.surface)
+      for (int v : tri) on[static_cast<std::size_t>(v)] = 1;
+    out.soft_surface_nodes += static_cast<std::size_t>(std::count(on.begin(), on.end(), 1));
+    out.soft.push_back(std::move(t));
+  }
+  return out;
+}
+
+/// True if any target touches any zone with the vehicle frame at X_WV.
+bool touches(const vehicles::VehicleModel& car, const engine::World& world, const VehicleTargets& targets,
+             const engine::Pose& X_WV) {
+  const engine::Pose X_VW = X_WV.inverse();
+  for (const auto& t : targets.rigid) {
+    engine::Shape in_V = t.shape;
+    in_V.pose = X_VW * world.pose(t.body) * t.shape.pose;
+    for (int z = 0; z < static_cast<int>(car.zones.size()); ++z)
+      if (vehicles::penetrate(car, z, in_V)) return true;
+  }
+  for (const auto& t : targets.soft)
+    for (const auto& x : world.node_positions(t.body)) {
+      const Vec3 p = X_VW.transform(x);
+      for (int z = 0; z < static_cast<int>(car.zones.size()); ++z)
+        if (vehicles::penetrate_point(car, z, p)) return true;
+    }
   return false;
 }
 
@@ -84,7 +138,7 @@ engine::Pose vehicle_frame_at(double u, const Vec3& pelvis, const engine::Quat& 
 /// Largest u at which the vehicle touches the pedestrian (bisection to 0.01 mm). Throws InputError when the
 /// vehicle misses the pedestrian entirely.
 double first_contact_distance(const vehicles::VehicleModel& car, const engine::World& world,
-                              const std::vector<engine::BodyId>& bodies, const Vec3& pelvis, const engine::Quat& q_WV,
+                              const VehicleTargets& bodies, const Vec3& pelvis, const engine::Quat& q_WV,
                               double lateral_offset) {
   double lo = -0.5, hi = 3.0;  // lo: vehicle front 0.5 m past the pelvis (touching), hi: 3 m away (free)
   if (!touches(car, world, bodies, vehicle_frame_at(lo, pelvis, q_WV, lateral_offset)))
@@ -208,11 +262,16 @@ bool run_scenario(const Scenario& s, output::RunDirectory& out, const RunOptions
   engine::Pose X_WV_initial;   // the vehicle frame at t = 0
   vehicles::VehicleModel vmodel;  // a copy: Vehicle::model() needs its first step
   double contact_distance = kNaN;
+  std::size_t soft_surface_nodes = 0;  // soft bodies' surface nodes the vehicle touches
+  int bone_radius_pieces = 0;          // long-bone pieces the vehicle meets at bone radius (soft muscles)
   if (s.vehicle) {
     vehicles::VehicleModel vm = vehicles::load_vehicle(vehicles::vehicle_file(s.vehicle->type, data.string()));
     const engine::Quat q_WV = vehicle_orientation(s.body.struck_right);
     const Vec3 pelvis = world->pose(body.bodies[static_cast<std::size_t>(body.model.root)]).position;
-    contact_distance = first_contact_distance(vm, *world, body.bodies, pelvis, q_WV, s.vehicle->lateral_offset_m);
+    const VehicleTargets targets = vehicle_targets(*world, body, soft, soft_plan ? soft_plan->bone_cover : 0.0);
+    soft_surface_nodes = targets.soft_surface_nodes;
+    bone_radius_pieces = targets.bone_radius_pieces;
+    contact_distance = first_contact_distance(vm, *world, targets, pelvis, q_WV, s.vehicle->lateral_offset_m);
     const double u0 = contact_distance + s.vehicle->speed_mps * s.vehicle->first_contact_time_s;
     vehicles::VehicleMotion motion;
     motion.speed = s.vehicle->speed_mps;
@@ -224,7 +283,13 @@ bool run_scenario(const Scenario& s, output::RunDirectory& out, const RunOptions
     vmodel = vm;
     car.emplace(std::move(vm), motion, X_WV_initial);
     car->add_to(*world);
-    car->add_targets(*world, body.bodies);
+    for (const auto& t : targets.rigid) car->add_target(t);
+    for (const auto& t : targets.soft) car->add_soft_target(t);
+    if (!targets.soft.empty())
+      log.info("vehicle contact: {} rigid shapes ({} long-bone pieces at bone radius + {:g} mm cover), {} soft bodies "
+               "with {} surface nodes (node contact)",
+               targets.rigid.size(), targets.bone_radius_pieces, 1e3 * soft_plan->bone_cover, targets.soft.size(),
+               targets.soft_surface_nodes);
     log.info("vehicle {} at {:.2f} km/h, first contact planned at t = {:.4f} s (front {:.4f} m from first touch)",
              s.vehicle->type, units::to_kmh(s.vehicle->speed_mps), s.vehicle->first_contact_time_s,
              s.vehicle->speed_mps * s.vehicle->first_contact_time_s);
@@ -674,6 +739,22 @@ bool run_scenario(const Scenario& s, output::RunDirectory& out, const RunOptions
                               {"hysteresis", en.hysteresis}, {"damping", en.damping}, {"friction", en.friction}};
     sm["vehicle_contact_depth_limited"] = {{"count", car->contact().depth_limit().count},
                                            {"max_cut_m", car->contact().depth_limit().max_cut}};
+    if (!car->contact().soft_targets().empty()) {
+      vehicles::FirstContact sf;
+      for (int k = 0; k < static_cast<int>(car->contact().soft_targets().size()); ++k) {
+        const auto f = car->contact().first_contact_soft(k);
+        if (f.occurred && (!sf.occurred || f.time < sf.time)) sf = f;
+      }
+      sm["vehicle_soft_contact"] = {
+          {"soft_bodies", car->contact().soft_targets().size()},
+          {"surface_nodes", soft_surface_nodes},
+          {"bone_radius_pieces", bone_radius_pieces},
+          {"bone_cover_m", soft_plan->bone_cover},
+          {"first_contact_s", sf.occurred ? nlohmann::json(sf.time) : nlohmann::json()},
+          {"first_contact_body", sf.occurred ? nlohmann::json(soft.names[static_cast<std::size_t>(sf.soft)]) : nlohmann::json()},
+          {"peak_normal_force_N", car->contact().soft_peak_normal_force()},
+          {"peak_time_s", car->contact().soft_peak_time()}};
+    }
   }
 
   // Long bones: section forces, moments and strain of every named section; the struck leg's headline numbers.

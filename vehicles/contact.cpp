@@ -13,6 +13,9 @@ namespace ped::vehicles {
 
 using engine::Shape;
 using engine::ShapeType;
+using detail::Edge;
+using detail::Ownership;
+using detail::ZoneGeometry;
 
 namespace {
 
@@ -64,28 +67,6 @@ bool zone_vertex_cone(const Profile& p, const Zone& z, int k, Vec2& na, Vec2& nb
 // edge whose line is nearer (docs/vehicles.md, "Feature ownership"): with n_k, n_o the outward normals of edge k
 // and of its neighbour o and V the shared vertex, p belongs to k iff (n_k - n_o) . (p - V) >= 0. In front of the
 // surface the condition holds throughout edge k's slab, so it only cuts the overlap.
-struct Ownership {
-  Vec2 m = Vec2::Zero();  ///< n_k - n_o
-  Vec2 V = Vec2::Zero();  ///< the shared vertex
-};
-
-// A straight feature of a zone: one of its profile segments or, for the zone that starts at the first profile
-// point, the vehicle's underside (the floor closing edge, from `thickness` behind the first point forward to it).
-// The underside makes a shape that enters the solid from below (a foot under the spoiler) start at zero depth
-// instead of at its full depth behind the front face.
-struct Edge {
-  Vec2 P = Vec2::Zero(), t = Vec2::Zero(), n = Vec2::Zero();  ///< start, unit tangent, outward normal
-  double L = 0.0;                                             ///< length [m]
-  int segment = -1;                                           ///< profile segment; -1: the underside
-  std::array<Ownership, 2> own;
-  int n_own = 0;
-  bool owns(const Vec2& p) const {
-    for (int i = 0; i < n_own; ++i)
-      if (own[static_cast<std::size_t>(i)].m.dot(p - own[static_cast<std::size_t>(i)].V) < -1e-12) return false;
-    return true;
-  }
-};
-
 const Vec2 kUnderside(0.0, -1.0);  // outward normal of the floor closing edge
 
 // The edges of zone z: index k from first_edge(z) to z.last_segment (k = -1 is the underside).
@@ -114,12 +95,31 @@ Edge zone_edge(const Profile& prof, const Zone& z, int k) {
   return e;
 }
 
+// The zone's edges and the x-z box of its profile points (the broad phase grows it by thickness + radius).
+ZoneGeometry zone_geometry(const Profile& prof, const Zone& z) {
+  ZoneGeometry g;
+  for (int k = first_edge(z); k <= z.last_segment; ++k) g.edges.push_back(zone_edge(prof, z, k));
+  g.x0 = g.z0 = std::numeric_limits<double>::infinity();
+  g.x1 = g.z1 = -g.x0;
+  for (int k = z.first_segment; k <= z.last_segment + 1; ++k) {
+    const Vec2 P = prof.point(k);
+    g.x0 = std::min(g.x0, P.x());
+    g.x1 = std::max(g.x1, P.x());
+    g.z0 = std::min(g.z0, P.y());
+    g.z1 = std::max(g.z1, P.y());
+  }
+  return g;
+}
+
 struct Core {  // sphere-swept core in V: segment a..b (a == b for spheres), radius r
   Vec3 a, b;
   double r;
 };
 
-std::optional<Penetration> penetrate_core(const VehicleModel& m, const Zone& z, const Core& c) {
+// `point`: a bare point (r = 0, a soft body's node): no width (the caller's), no vertex features (a point inside
+// the solid always lies in an edge's owned region or beyond the thickness).
+std::optional<Penetration> penetrate_core(const VehicleModel& m, const Zone& z, const ZoneGeometry& g, const Core& c,
+                                          bool point = false) {
   const Profile& prof = m.profile;
   const double r = c.r;
   const Vec3 ab = c.b - c.a;
@@ -134,16 +134,15 @@ std::optional<Penetration> penetrate_core(const VehicleModel& m, const Zone& z, 
   auto finish = [&](Penetration pen, double s_lo, double s_hi, double s_app) {
     const double ylo = std::min(c.a.y() + s_lo * ab.y(), c.a.y() + s_hi * ab.y()) - r;
     const double yhi = std::max(c.a.y() + s_lo * ab.y(), c.a.y() + s_hi * ab.y()) + r;
-    pen.width = std::min(yhi, z.y_max) - std::max(ylo, z.y_min);
-    if (pen.width <= 0.0) return;
+    pen.width = point ? 0.0 : std::min(yhi, z.y_max) - std::max(ylo, z.y_min);
+    if (!point && pen.width <= 0.0) return;
     const double y_app = std::clamp(c.a.y() + s_app * ab.y(), z.y_min, z.y_max);
     pen.application.y() = y_app;
     pen.surface.y() = y_app;
     if (!best || pen.delta > best->delta) best = pen;
   };
 
-  for (int k = first_edge(z); k <= z.last_segment; ++k) {
-    const Edge e = zone_edge(prof, z, k);
+  for (const Edge& e : g.edges) {
     const Vec2 &P = e.P, &t = e.t, &n = e.n;
     const double d0 = n.dot(a2 - P), dd = n.dot(f2);     // signed distance of the core to the line
     const double t0 = t.dot(a2 - P), dt = t.dot(f2);
@@ -176,7 +175,7 @@ std::optional<Penetration> penetrate_core(const VehicleModel& m, const Zone& z, 
     finish(pen, plo, phi, s_app);
   }
 
-  for (int k = z.first_segment; k <= z.last_segment + 1; ++k) {
+  for (int k = z.first_segment; k <= z.last_segment + 1 && !point; ++k) {
     Vec2 na, nb;
     if (!zone_vertex_cone(prof, z, k, na, nb)) continue;
     const Vec2 v = prof.point(k);
@@ -259,7 +258,8 @@ std::vector<Vec2> convex_hull(std::vector<Vec2> p) {
   return h;
 }
 
-std::optional<Penetration> penetrate_support(const VehicleModel& m, const Zone& z, const SupportShape& sh) {
+std::optional<Penetration> penetrate_support(const VehicleModel& m, const Zone& z, const ZoneGeometry& g,
+                                             const SupportShape& sh) {
   const Profile& prof = m.profile;
   const auto [ylo, yhi] = sh.lateral();
   const double width = std::min(yhi, z.y_max) - std::max(ylo, z.y_min);
@@ -289,8 +289,7 @@ std::optional<Penetration> penetrate_support(const VehicleModel& m, const Zone& 
     pen.width = width;
   };
 
-  for (int k = first_edge(z); k <= z.last_segment; ++k) {
-    const Edge e = zone_edge(prof, z, k);
+  for (const Edge& e : g.edges) {
     // A point counts for edge k when it is in the edge's slab, owned by it, within the zone's thickness and
     // inside the solid.
     auto counts = [&](const Vec3& p) {
@@ -406,35 +405,25 @@ double bounding_radius(const Shape& s) {
 /// False if a sphere (centre c in V, radius r) cannot reach the zone: outside its lateral range, or outside the
 /// x-z box of its profile points grown by the zone's thickness (its solid lies within that distance behind the
 /// surface). A broad phase only: every pair it keeps goes through the exact test.
-bool may_touch(const VehicleModel& m, const Zone& z, const Vec3& c, double r) {
+bool may_touch(const Zone& z, const ZoneGeometry& g, const Vec3& c, double r) {
   if (c.y() + r < z.y_min || c.y() - r > z.y_max) return false;
-  double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, z0 = x0, z1 = -x0;
-  for (int k = z.first_segment; k <= z.last_segment + 1; ++k) {
-    const Vec2 P = m.profile.point(k);
-    x0 = std::min(x0, P.x());
-    x1 = std::max(x1, P.x());
-    z0 = std::min(z0, P.y());
-    z1 = std::max(z1, P.y());
-  }
-  const double g = z.thickness + r;
-  return c.x() >= x0 - g && c.x() <= x1 + g && c.z() >= z0 - g && c.z() <= z1 + g;
+  const double d = z.thickness + r;
+  return c.x() >= g.x0 - d && c.x() <= g.x1 + d && c.z() >= g.z0 - d && c.z() <= g.z1 + d;
 }
 
-}  // namespace
-
-std::optional<Penetration> penetrate(const VehicleModel& m, int zone, const Shape& s) {
-  const Zone& z = m.zones[static_cast<std::size_t>(zone)];
+// penetrate() and penetrate_point() with the zone's precomputed geometry.
+std::optional<Penetration> penetrate_with(const VehicleModel& m, const Zone& z, const ZoneGeometry& g, const Shape& s) {
   const engine::Pose& X = s.pose;
-  if (!may_touch(m, z, X.position, bounding_radius(s))) return std::nullopt;
+  if (!may_touch(z, g, X.position, bounding_radius(s))) return std::nullopt;
   switch (s.type) {
     case ShapeType::sphere:
-      return penetrate_core(m, z, {X.position, X.position, s.radius});
+      return penetrate_core(m, z, g, {X.position, X.position, s.radius});
     case ShapeType::capsule: {
       const Vec3 half = X.rotate(Vec3(0.0, 0.0, 0.5 * s.length));
-      return penetrate_core(m, z, {X.position - half, X.position + half, s.radius});
+      return penetrate_core(m, z, g, {X.position - half, X.position + half, s.radius});
     }
     case ShapeType::ellipsoid:
-      return penetrate_support(m, z, SupportShape{&s, X, {}, {}});
+      return penetrate_support(m, z, g, SupportShape{&s, X, {}, {}});
     case ShapeType::box:
     case ShapeType::convex_hull: {
       SupportShape sh{&s, X, {}, {}};
@@ -445,14 +434,32 @@ std::optional<Penetration> penetrate(const VehicleModel& m, int zone, const Shap
         proj.push_back(xz(sh.vertices.back()));
       }
       sh.hull = convex_hull(std::move(proj));
-      return penetrate_support(m, z, sh);
+      return penetrate_support(m, z, g, sh);
     }
   }
   return std::nullopt;
 }
+std::optional<Penetration> penetrate_point_with(const VehicleModel& m, const Zone& z, const ZoneGeometry& g,
+                                                const Vec3& p) {
+  if (!may_touch(z, g, p, 0.0)) return std::nullopt;
+  return penetrate_core(m, z, g, {p, p, 0.0}, true);
+}
 
-VehicleContact::VehicleContact(VehicleModel model, std::vector<ContactTarget> targets)
-    : model_(std::move(model)), targets_(std::move(targets)) {
+}  // namespace
+
+std::optional<Penetration> penetrate(const VehicleModel& m, int zone, const Shape& s) {
+  const Zone& z = m.zones[static_cast<std::size_t>(zone)];
+  return penetrate_with(m, z, zone_geometry(m.profile, z), s);
+}
+
+std::optional<Penetration> penetrate_point(const VehicleModel& m, int zone, const Vec3& p) {
+  const Zone& z = m.zones[static_cast<std::size_t>(zone)];
+  return penetrate_point_with(m, z, zone_geometry(m.profile, z), p);
+}
+
+VehicleContact::VehicleContact(VehicleModel model, std::vector<ContactTarget> targets,
+                               std::vector<SoftContactTarget> soft)
+    : model_(std::move(model)), targets_(std::move(targets)), soft_(std::move(soft)) {
   for (std::size_t i = 0; i < targets_.size(); ++i) {
     const auto& t = targets_[i];
     const std::string obj = fmt::format("vehicle '{}' contact target '{}'", model_.name, t.name.empty() ? std::to_string(i) : t.name);
@@ -478,19 +485,96 @@ VehicleContact::VehicleContact(VehicleModel model, std::vector<ContactTarget> ta
   }
   pairs_.assign(model_.zones.size() * targets_.size(), Pair{});
   zones_.assign(model_.zones.size(), ZoneReport{});
+  for (const auto& z : model_.zones) geom_.push_back(zone_geometry(model_.profile, z));
+  for (const auto& z : model_.zones)
+    zone_height_.push_back(model_.profile.arc_at(z.last_segment + 1) - model_.profile.arc_at(z.first_segment));
+  for (std::size_t i = 0; i < soft_.size(); ++i) {
+    const auto& st = soft_[i];
+    const std::string obj = fmt::format("vehicle '{}' soft contact target '{}'", model_.name, st.name.empty() ? std::to_string(i) : st.name);
+    check(st.body.valid(), "{}: soft body id must be valid, got {}", obj, st.body.value);
+    const int n = static_cast<int>(st.node_mass.size());
+    check(n >= 4 && st.rest_nodes.size() == st.node_mass.size(),
+          "{}: needs at least 4 nodes with a mass and a rest position each, got {} masses and {} positions", obj, n,
+          st.rest_nodes.size());
+    for (int k = 0; k < n; ++k)
+      require(st.node_mass[static_cast<std::size_t>(k)] > 0.0, obj, fmt::format("node_mass[{}]", k), "> 0 kg",
+              st.node_mass[static_cast<std::size_t>(k)], "kg");
+    check(!st.surface.empty(), "{}: no surface triangles", obj);
+    SoftState ss;
+    ss.local.assign(static_cast<std::size_t>(n), -1);
+    for (const auto& tri : st.surface)
+      for (int v : tri) {
+        check(v >= 0 && v < n, "{}: surface triangle node {} is not a node of the body (0..{})", obj, v, n - 1);
+        ss.local[static_cast<std::size_t>(v)] = 0;
+      }
+    for (int k = 0; k < n; ++k)
+      if (ss.local[static_cast<std::size_t>(k)] == 0) {
+        ss.local[static_cast<std::size_t>(k)] = static_cast<int>(ss.nodes.size());
+        ss.nodes.push_back(k);
+      }
+    ss.pairs.assign(model_.zones.size() * ss.nodes.size(), Pair{});
+    soft_state_.push_back(std::move(ss));
+  }
 }
 
+namespace {
+/// Largest contact width [m] a node of mass m may carry with law `law` at step h: rho = (k_max h^2 + 2 c h) w / m
+/// <= 1, half the explicit limit of 2 (a mass- and step-scaled penalty as in LS-DYNA's SOFT = 1 contact, LS-DYNA
+/// Keyword User's Manual, *CONTACT, optional card A). It matters for the light tendon-end nodes (0.05 g) against
+/// the stiff zones; a belly node of 2 g meets it only on the rigid parts.
+double node_width_cap(const ContactLaw& law, double m, double h) {
+  const double g = max_stiffness(law) * h * h + 2.0 * law.damping * h;
+  return g > 0.0 ? m / g : std::numeric_limits<double>::infinity();
+}
+
+/// Outward area vector of each node of a closed triangulated surface: a third of the area vectors
+/// (b - a) x (c - a) / 2 of its triangles [m^2].
+void node_areas(const std::vector<std::array<int, 3>>& tris, const std::vector<engine::Vec3>& x,
+                std::vector<engine::Vec3>& out) {
+  out.assign(x.size(), engine::Vec3::Zero());
+  for (const auto& t : tris) {
+    const auto &a = x[static_cast<std::size_t>(t[0])], &b = x[static_cast<std::size_t>(t[1])],
+               &c = x[static_cast<std::size_t>(t[2])];
+    const engine::Vec3 A = (b - a).cross(c - a) / 6.0;
+    for (int v : t) out[static_cast<std::size_t>(v)] += A;
+  }
+}
+}  // namespace
+
 void VehicleContact::compute(double t, double h, const engine::Pose& X_WV, const Kinematics& vehicle,
-                             const BodyQuery& bodies) {
+                             const BodyQuery& bodies, const SoftQuery& soft) {
+  std::vector<SoftKinematics> soft_kin;
+  if (!soft_.empty()) {
+    check(static_cast<bool>(soft), "vehicle '{}': {} soft contact targets but no soft-body query", model_.name,
+          soft_.size());
+    for (const auto& st : soft_) {
+      soft_kin.push_back(soft(st.body));
+      check(soft_kin.back().x.size() == st.node_mass.size() && soft_kin.back().v.size() == st.node_mass.size(),
+            "vehicle '{}' soft contact target '{}': the query gave {} positions and {} velocities for {} nodes",
+            model_.name, st.name, soft_kin.back().x.size(), soft_kin.back().v.size(), st.node_mass.size());
+    }
+  }
   // Work of the loads applied over the step that just ended: force times the mean velocity of its material
-  // point over the step, times the step.
+  // point over the step (target: v_t, vehicle: v_v, each the mean of the start and the end), times the step.
+  const auto add_work = [&](const engine::Vec3& f, const engine::Vec3& f_t, const engine::Vec3& vt,
+                            const engine::Vec3& vv, double step) {
+    energy_.work_on_targets += f.dot(vt) * step;
+    energy_.work_on_vehicle -= f.dot(vv) * step;
+    energy_.friction -= f_t.dot(vt - vv) * step;
+  };
+  const auto vehicle_mean = [&](const engine::Vec3& v0, const engine::Vec3& p_vehicle) -> engine::Vec3 {
+    return 0.5 * (v0 + vehicle.point_velocity(vehicle.pose.transform(p_vehicle)));
+  };
+  for (const auto& a : node_applied_)
+    add_work(a.force, a.friction,
+             0.5 * (a.v_node + soft_kin[static_cast<std::size_t>(a.soft)].v[static_cast<std::size_t>(a.node)]),
+             vehicle_mean(a.v_vehicle, a.p_vehicle), a.h);
+  node_applied_.clear();
+  node_forces_.clear();
   for (const auto& a : applied_) {
     const Kinematics k = bodies(a.body);
-    const engine::Vec3 vt = 0.5 * (a.v_body + k.point_velocity(k.pose.transform(a.p_body)));
-    const engine::Vec3 vv = 0.5 * (a.v_vehicle + vehicle.point_velocity(vehicle.pose.transform(a.p_vehicle)));
-    energy_.work_on_targets += a.force.dot(vt) * a.h;
-    energy_.work_on_vehicle -= a.force.dot(vv) * a.h;
-    energy_.friction -= a.friction.dot(vt - vv) * a.h;
+    add_work(a.force, a.friction, 0.5 * (a.v_body + k.point_velocity(k.pose.transform(a.p_body))),
+             vehicle_mean(a.v_vehicle, a.p_vehicle), a.h);
   }
   applied_.clear();
   contacts_.clear();
@@ -528,12 +612,9 @@ void VehicleContact::compute(double t, double h, const engine::Pose& X_WV, const
     for (std::size_t zi = 0; zi < model_.zones.size(); ++zi) {
       const int z = static_cast<int>(zi);
       Pair& pr = pairs_[pair(z, static_cast<int>(i))];
-      const auto pen = penetrate(model_, z, sV);
+      const auto pen = penetrate_with(model_, model_.zones[zi], geom_[zi], sV);
       if (!pen) {
-        if (pr.active) energy_.law_work += 0.5 * pr.force * (0.0 - pr.delta);
-        pr.active = false;
-        pr.delta = 0.0;
-        pr.force = 0.0;
+        pr.release(energy_);
         continue;
       }
       const ContactLaw& law = model_.law_of(z);
@@ -614,6 +695,7 @@ void VehicleContact::compute(double t, double h, const engine::Pose& X_WV, const
       contacts_.push_back(c);
     }
   }
+  if (!soft_.empty()) compute_soft(t, h, X_WV, vehicle, soft_kin, stored);
   for (auto& zr : zones_)
     if (zr.normal_force > zr.peak_normal_force) {
       zr.peak_normal_force = zr.normal_force;
@@ -621,6 +703,123 @@ void VehicleContact::compute(double t, double h, const engine::Pose& X_WV, const
     }
   energy_.stored = stored;
   energy_.hysteresis = energy_.law_work - stored;
+}
+
+void VehicleContact::compute_soft(double t, double h, const engine::Pose& X_WV, const Kinematics& vehicle,
+                                  const std::vector<SoftKinematics>& kin, double& stored) {
+  const engine::Pose X_VW = X_WV.inverse();
+  const engine::Pose X_BV = vehicle.pose.inverse();  // vehicle body frame from W
+  const std::size_t nz = model_.zones.size();
+  std::vector<engine::Vec3> area;
+  std::vector<Vec3> pV;
+  std::vector<char> reach(nz);
+  soft_force_ = 0.0;
+  for (std::size_t s = 0; s < soft_.size(); ++s) {
+    const SoftContactTarget& st = soft_[s];
+    SoftState& ss = soft_state_[s];
+    const SoftKinematics& k = kin[s];
+    const std::size_t n = ss.nodes.size();
+    pV.resize(n);
+    Vec3 c = Vec3::Zero();
+    for (std::size_t i = 0; i < n; ++i) {
+      pV[i] = X_VW.transform(k.x[static_cast<std::size_t>(ss.nodes[i])]);
+      c += pV[i];
+    }
+    c /= static_cast<double>(n);
+    double R = 0.0;
+    for (const auto& p : pV) R = std::max(R, (p - c).norm());
+    bool any = false;
+    for (std::size_t z = 0; z < nz; ++z) any |= (reach[z] = may_touch(model_.zones[z], geom_[z], c, R));
+    if (any) node_areas(st.surface, k.x, area);
+    for (std::size_t i = 0; i < n; ++i) {
+      const int node = ss.nodes[i];
+      double prev_depth = 0.0;
+      for (std::size_t z = 0; z < nz; ++z) {
+        const Pair& pr = ss.pairs[z * n + i];
+        if (pr.active) prev_depth = std::max(prev_depth, pr.delta);
+      }
+      const double travel = ss.prev_valid ? (pV[i] - ss.prev_V[i]).norm() : std::numeric_limits<double>::infinity();
+      for (std::size_t zi = 0; zi < nz; ++zi) {
+        Pair& pr = ss.pairs[zi * n + i];
+        const auto pen = reach[zi] ? penetrate_point_with(model_, model_.zones[zi], geom_[zi], pV[i]) : std::nullopt;
+        if (!pen) {
+          pr.release(energy_);
+          continue;
+        }
+        const ContactLaw& law = model_.law_of(static_cast<int>(zi));
+        const engine::Vec3 nW = X_WV.rotate(pen->normal);
+        const engine::Vec3& pW = k.x[static_cast<std::size_t>(node)];
+        // The node's share of the zone law: its area projected on the zone normal over the zone's height, capped
+        // so that the node's own contact stays explicitly stable (node_width_cap).
+        const double w = std::min(std::max(0.0, -area[static_cast<std::size_t>(node)].dot(nW)) / zone_height_[zi],
+                                  node_width_cap(law, st.node_mass[static_cast<std::size_t>(node)], h));
+        const engine::Vec3 v_t = k.v[static_cast<std::size_t>(node)];
+        const engine::Vec3 v_v = vehicle.point_velocity(pW);
+        const engine::Vec3 v_rel = v_t - v_v;
+        const double rate = -nW.dot(v_rel);
+        double delta = pen->delta;
+        const double limit = prev_depth + 2.0 * travel + 5.0e-4;
+        if (delta > limit) {
+          ++depth_limit_.count;
+          depth_limit_.max_cut = std::max(depth_limit_.max_cut, delta - limit);
+          delta = limit;
+        }
+        const double q_e = elastic_q(law, pr.state, delta);
+        const double q = std::max(0.0, q_e + law.damping * rate);
+        const double fn = w * q;
+        engine::Vec3 f_t = engine::Vec3::Zero();
+        const engine::Vec3 v_slide = v_rel - nW.dot(v_rel) * nW;
+        const double vs = v_slide.norm();
+        if (law.friction > 0.0 && vs > 1e-12 && fn > 0.0) {
+          const double m_node = st.node_mass[static_cast<std::size_t>(node)];
+          const double m_eff = std::isfinite(vehicle.mass) ? m_node * vehicle.mass / (m_node + vehicle.mass) : m_node;
+          double ft = law.friction * fn * std::min(1.0, vs / model_.friction_velocity);
+          if (h > 0.0) ft = std::min(ft, 0.5 * m_eff * vs / h);
+          f_t = -ft * v_slide / vs;
+        }
+        const engine::Vec3 F = fn * nW + f_t;
+        if (fn > 0.0) {
+          node_forces_.push_back({static_cast<int>(s), node, F, pW});
+          node_applied_.push_back({static_cast<int>(s), node, F, f_t, v_t, v_v, X_BV.transform(pW), h});
+        }
+        energy_.damping += w * (q - q_e) * rate * h;
+        const double f_el = w * q_e;
+        energy_.law_work += 0.5 * (pr.force + f_el) * (delta - pr.delta);
+        if (!pr.touched) {
+          FirstContact fc;
+          fc.occurred = true;
+          fc.time = std::max(0.0, t - (rate > 1e-12 ? std::min(h, delta / rate) : 0.0));
+          fc.zone = static_cast<int>(zi);
+          fc.soft = static_cast<int>(s);
+          fc.point_V = pen->surface;
+          fc.point_W = X_WV.transform(pen->surface);
+          fc.wad = model_.profile.wad(Vec2(pen->surface.x(), pen->surface.z()));
+          fc.relative_velocity_W = v_rel;
+          fc.normal_speed = rate;
+          ZoneReport& zr = zones_[zi];
+          if (!zr.first.occurred || fc.time < zr.first.time) zr.first = fc;
+          if (!ss.first.occurred || fc.time < ss.first.time) ss.first = fc;
+          pr.touched = true;
+        }
+        commit(law, pr.state, delta);
+        pr.active = true;
+        pr.delta = delta;
+        pr.force = f_el;
+        pr.width = w;
+        stored += w * recoverable_energy(law, pr.state, delta);
+        ZoneReport& zr = zones_[zi];
+        zr.force_W += F;
+        zr.normal_force += fn;
+        soft_force_ += fn;
+      }
+    }
+    ss.prev_V = pV;
+    ss.prev_valid = true;
+  }
+  if (soft_force_ > soft_peak_force_) {
+    soft_peak_force_ = soft_force_;
+    soft_peak_time_ = t;
+  }
 }
 
 FirstContact VehicleContact::first_contact() const {
@@ -647,9 +846,32 @@ std::vector<ContactStability> VehicleContact::stability(double h, const BodyQuer
       ContactStability s;
       s.zone = static_cast<int>(zi);
       s.target = static_cast<int>(i);
+      s.name = targets_[i].name;
       s.stiffness = max_stiffness(law) * w;
       s.mass = mass;
       s.rho = std::isfinite(mass) ? (s.stiffness * h * h + 2.0 * law.damping * w * h) / mass : 0.0;
+      out.push_back(s);
+    }
+  }
+  std::vector<engine::Vec3> area;
+  for (std::size_t si = 0; si < soft_.size(); ++si) {
+    const auto& st = soft_[si];
+    node_areas(st.surface, st.rest_nodes, area);
+    double worst = 0.0, m = 0.0, a_w = 0.0;  // largest area / mass over the surface nodes
+    for (int node : soft_state_[si].nodes) {
+      const double a = area[static_cast<std::size_t>(node)].norm(), mn = st.node_mass[static_cast<std::size_t>(node)];
+      if (a / mn > worst) worst = a / mn, m = mn, a_w = a;
+    }
+    for (std::size_t zi = 0; zi < model_.zones.size(); ++zi) {
+      const ContactLaw& law = model_.law_of(static_cast<int>(zi));
+      const double w = std::min(a_w / zone_height_[zi], node_width_cap(law, m, h));
+      ContactStability s;
+      s.zone = static_cast<int>(zi);
+      s.soft = static_cast<int>(si);
+      s.name = st.name;
+      s.stiffness = max_stiffness(law) * w;
+      s.mass = m;
+      s.rho = m > 0.0 ? (s.stiffness * h * h + 2.0 * law.damping * w * h) / m : 0.0;
       out.push_back(s);
     }
   }

@@ -31,6 +31,7 @@
 // step (explicit-integration guard: |F_t| <= m_eff |v_t| / (2 h)). The opposite force acts on the vehicle.
 #pragma once
 
+#include <array>
 #include <functional>
 #include <limits>
 #include <optional>
@@ -47,6 +48,63 @@ struct ContactTarget {
   engine::BodyId body;  ///< the engine body carrying the shape
   engine::Shape shape;  ///< in the body frame (shape.pose = X_BS)
   std::string name;     ///< for reports and messages, e.g. "head"
+};
+
+namespace detail {
+/// Precomputed contact features of a zone (contact.cpp; docs/vehicles.md "Feature ownership").
+/// Behind the surface a point belongs to edge k, not to its neighbour o at their shared convex vertex V, iff
+/// m . (p - V) >= 0 with m = n_k - n_o.
+struct Ownership {
+  Vec2 m = Vec2::Zero();  ///< n_k - n_o
+  Vec2 V = Vec2::Zero();  ///< the shared vertex [m]
+};
+/// A straight feature of a zone: one of its profile segments or, for the zone that starts at the first profile
+/// point, the vehicle's underside (the floor closing edge, from `thickness` behind the first point forward to it;
+/// a shape that enters the solid from below, such as a foot under the spoiler, starts at zero depth instead of at
+/// its full depth behind the front face).
+struct Edge {
+  Vec2 P = Vec2::Zero(), t = Vec2::Zero(), n = Vec2::Zero();  ///< start [m], unit tangent, outward normal
+  double L = 0.0;                                             ///< length [m]
+  int segment = -1;                                           ///< profile segment; -1: the underside
+  std::array<Ownership, 2> own;
+  int n_own = 0;
+  bool owns(const Vec2& p) const {
+    for (int i = 0; i < n_own; ++i)
+      if (own[static_cast<std::size_t>(i)].m.dot(p - own[static_cast<std::size_t>(i)].V) < -1e-12) return false;
+    return true;
+  }
+};
+/// A zone's edges and the x-z box of its profile points [m].
+struct ZoneGeometry {
+  std::vector<Edge> edges;
+  double x0 = 0.0, x1 = 0.0, z0 = 0.0, z1 = 0.0;
+};
+}  // namespace detail
+
+/// A soft body whose surface the vehicle touches node by node (docs/vehicles.md, "Soft bodies"). Each surface
+/// node in a zone carries the zone law as a pressure: its line load q(delta_i) over the zone's height H along the
+/// profile, on the node's area projected on the zone normal, F_i = (a_i / H) q(delta_i) (+ damping, friction). So a
+/// soft leg covering the zone's height over a width D takes D q(delta) like the rigid shape of that width.
+struct SoftContactTarget {
+  engine::SoftBodyId body;
+  std::string name;                         ///< e.g. "soleus_r"
+  std::vector<std::array<int, 3>> surface;  ///< boundary triangles, outward (right-hand rule)
+  std::vector<double> node_mass;            ///< [kg] > 0, one per node of the soft body
+  std::vector<engine::Vec3> rest_nodes;     ///< rest positions [m] (node areas for the stability estimate)
+};
+
+/// Node positions and velocities of a soft body in W.
+struct SoftKinematics {
+  std::vector<engine::Vec3> x;  ///< [m]
+  std::vector<engine::Vec3> v;  ///< [m/s]
+};
+
+/// A node load of the last compute(), to be applied over the next step.
+struct NodeForce {
+  int soft = -1;                                 ///< index into soft_targets()
+  int node = -1;                                 ///< node of that soft body
+  engine::Vec3 force_W = engine::Vec3::Zero();   ///< on the node [N] (the opposite acts on the vehicle)
+  engine::Vec3 point_W = engine::Vec3::Zero();   ///< the node's position [m]
 };
 
 /// Pose and velocity of a rigid body (COM frame), with its mass for the explicit-integration guards.
@@ -95,7 +153,8 @@ struct FirstContact {
   bool occurred = false;
   double time = 0.0;   ///< [s], interpolated within the step from penetration and closing rate
   int zone = -1;
-  int target = -1;
+  int target = -1;     ///< rigid target, -1 for a soft one
+  int soft = -1;       ///< soft target (index into soft_targets()), -1 for a rigid one
   engine::BodyId body;
   Vec3 point_V = Vec3::Zero();                 ///< surface point in V [m]
   engine::Vec3 point_W = engine::Vec3::Zero(); ///< surface point in W [m]
@@ -136,7 +195,9 @@ struct ContactEnergy {
 /// criterion: stable for rho < 4, required <= 2).
 struct ContactStability {
   int zone = -1;
-  int target = -1;
+  int target = -1;     ///< rigid target, -1 for a soft one
+  int soft = -1;       ///< soft target, -1 for a rigid one
+  std::string name;    ///< the target's name
   double rho = 0.0;
   double stiffness = 0.0;  ///< [N/m]
   double mass = 0.0;       ///< [kg]
@@ -145,16 +206,29 @@ struct ContactStability {
 class VehicleContact {
  public:
   using BodyQuery = std::function<Kinematics(engine::BodyId)>;
+  using SoftQuery = std::function<SoftKinematics(engine::SoftBodyId)>;
 
-  /// Validates the targets (shape sizes > 0). Throws ped::InputError naming the target.
-  VehicleContact(VehicleModel model, std::vector<ContactTarget> targets);
+  /// Validates the targets (shape sizes > 0; soft targets: node masses > 0, triangles on existing nodes). Throws
+  /// ped::InputError naming the target.
+  VehicleContact(VehicleModel model, std::vector<ContactTarget> targets, std::vector<SoftContactTarget> soft = {});
 
   /// Computes the contact forces for the configuration at time t (vehicle frame X_WV, vehicle body kinematics
-  /// `vehicle`, target bodies from `bodies`), to be applied over the next step of length h. Advances the
-  /// hysteresis states, the first-contact records, the zone reports and the energy bookkeeping.
-  void compute(double t, double h, const engine::Pose& X_WV, const Kinematics& vehicle, const BodyQuery& bodies);
+  /// `vehicle`, target bodies from `bodies`, soft targets' nodes from `soft`, needed when there are soft
+  /// targets), to be applied over the next step of length h. Advances the hysteresis states, the first-contact
+  /// records, the zone reports and the energy bookkeeping.
+  void compute(double t, double h, const engine::Pose& X_WV, const Kinematics& vehicle, const BodyQuery& bodies,
+               const SoftQuery& soft = {});
 
   const std::vector<ContactPoint>& contacts() const { return contacts_; }
+  /// The node loads of the last compute() (soft targets).
+  const std::vector<NodeForce>& node_forces() const { return node_forces_; }
+  const std::vector<SoftContactTarget>& soft_targets() const { return soft_; }
+  /// First contact of soft target s.
+  FirstContact first_contact_soft(int s) const { return soft_state_[static_cast<std::size_t>(s)].first; }
+  /// Sum of the normal forces on all soft targets' nodes: last compute(), and the largest so far with its time.
+  double soft_normal_force() const { return soft_force_; }
+  double soft_peak_normal_force() const { return soft_peak_force_; }
+  double soft_peak_time() const { return soft_peak_time_; }
   const ZoneReport& zone(int z) const { return zones_[static_cast<std::size_t>(z)]; }
   /// Earliest first contact over all zones (occurred = false before any).
   FirstContact first_contact() const;
@@ -185,6 +259,13 @@ class VehicleContact {
     double delta = 0.0;    ///< last penetration
     double force = 0.0;    ///< last elastic normal force w q_e [N]
     double width = 0.0;
+    /// The contact ended: its elastic force falls to zero over the released depth (law work); the pair resets.
+    void release(ContactEnergy& e) {
+      if (active) e.law_work += 0.5 * force * (0.0 - delta);
+      active = false;
+      delta = 0.0;
+      force = 0.0;
+    }
   };
   std::size_t pair(int zone, int target) const {
     return static_cast<std::size_t>(zone) * targets_.size() + static_cast<std::size_t>(target);
@@ -216,6 +297,36 @@ class VehicleContact {
     double h = 0.0;                                ///< the step it was applied over [s]
   };
   std::vector<Applied> applied_;
+
+  // Soft targets.
+  std::vector<SoftContactTarget> soft_;
+  struct SoftState {
+    std::vector<int> nodes;          ///< surface nodes (unique, ascending)
+    std::vector<int> local;          ///< node -> index into `nodes`, -1 inside
+    std::vector<Pair> pairs;         ///< zone-major: zone * nodes.size() + local
+    std::vector<Vec3> prev_V;        ///< surface node positions in V at the previous call
+    bool prev_valid = false;
+    FirstContact first;
+  };
+  std::vector<SoftState> soft_state_;
+  std::vector<double> zone_height_;  ///< H: profile arc length of each zone [m]
+  std::vector<detail::ZoneGeometry> geom_;  ///< per zone
+  std::vector<NodeForce> node_forces_;
+  struct NodeApplied {  ///< a node load of the last compute(), for the work at the next one
+    int soft = -1, node = -1;
+    engine::Vec3 force = engine::Vec3::Zero(), friction = engine::Vec3::Zero();
+    engine::Vec3 v_node = engine::Vec3::Zero(), v_vehicle = engine::Vec3::Zero();
+    engine::Vec3 p_vehicle = engine::Vec3::Zero();  ///< application point in the vehicle body frame
+    double h = 0.0;
+  };
+  std::vector<NodeApplied> node_applied_;
+  double soft_force_ = 0.0, soft_peak_force_ = 0.0, soft_peak_time_ = 0.0;
+  void compute_soft(double t, double h, const engine::Pose& X_WV, const Kinematics& vehicle,
+                    const std::vector<SoftKinematics>& kin, double& stored);
 };
+
+/// Penetration of a point (given in V) into zone `zone`: depth below the surface, outward normal and surface
+/// point (width is not set), or nothing. The same features and ownership as penetrate().
+std::optional<Penetration> penetrate_point(const VehicleModel& model, int zone, const Vec3& p_V);
 
 }  // namespace ped::vehicles

@@ -43,6 +43,11 @@ void Vehicle::add_target(const ContactTarget& t) {
   targets_.push_back(t);
 }
 
+void Vehicle::add_soft_target(const SoftContactTarget& t) {
+  check(!contact_, "vehicle '{}': contact targets must be added before the first step", model_.name);
+  soft_targets_.push_back(t);
+}
+
 void Vehicle::add_targets(const engine::World& world, std::span<const BodyId> bodies) {
   for (BodyId b : bodies) {
     const auto& desc = world.body_desc(b);
@@ -68,7 +73,7 @@ Kinematics Vehicle::vehicle_kinematics(const engine::World& world) const {
 
 void Vehicle::before_step(engine::World& world) {
   check(body_.valid(), "vehicle '{}': add_to() must be called before stepping", model_.name);
-  if (!contact_) contact_.emplace(model_, targets_);
+  if (!contact_) contact_.emplace(model_, targets_, soft_targets_);
   const double t = world.time();
   const double h = world.settings().dt;
   state_ = motion_state(motion_, t);
@@ -117,16 +122,23 @@ void Vehicle::before_step(engine::World& world) {
           "vehicle '{}': zone '{}' against '{}' is too stiff for the time step: rho = {:.3g} > 2 (k = {:.3g} N/m on "
           "{:.3g} kg at h = {:g} s); reduce simulation.dt_s below {:.3g} s",
           model_.name, model_.zones[static_cast<std::size_t>(w.zone)].name,
-          contact_->targets()[static_cast<std::size_t>(w.target)].name, w.rho, w.stiffness, w.mass, h,
+          w.name, w.rho, w.stiffness, w.mass, h,
           h * std::sqrt(2.0 / w.rho) * 0.99));
     }
   }
 
+  const VehicleContact::SoftQuery soft_query = [&world](engine::SoftBodyId sb) {
+    return SoftKinematics{world.node_positions(sb), world.node_velocities(sb)};
+  };
   const Kinematics veh = vehicle_kinematics(world);
-  contact_->compute(t, h, X_WV_, veh, query);
+  contact_->compute(t, h, X_WV_, veh, query, soft_query);
   for (const auto& c : contact_->contacts()) {
     world.add_force(c.body, c.force_W, c.point_W);
     if (model_.dynamics) world.add_force(body_, -c.force_W, c.point_W);
+  }
+  for (const auto& f : contact_->node_forces()) {
+    world.add_nodal_force(soft_targets_[static_cast<std::size_t>(f.soft)].body, f.node, f.force_W);
+    if (model_.dynamics) world.add_force(body_, -f.force_W, f.point_W);
   }
 }
 

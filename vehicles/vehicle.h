@@ -35,6 +35,8 @@ class Vehicle {
   /// Call after add_to() and before the first before_step().
   void add_targets(const engine::World& world, std::span<const engine::BodyId> bodies);
   void add_target(const ContactTarget& target);
+  /// A soft body the vehicle touches node by node (contact.h SoftContactTarget). Before the first before_step().
+  void add_soft_target(const SoftContactTarget& target);
 
   /// Before every World::step(): prescribes the vehicle's motion over the step (kinematic) or applies its mount
   /// and weight-compensation loads (dynamic), computes the zone contact forces at the current configuration
@@ -61,6 +63,7 @@ class Vehicle {
   VehicleState state_;
   engine::BodyId body_;
   std::vector<ContactTarget> targets_;
+  std::vector<SoftContactTarget> soft_targets_;
   std::optional<VehicleContact> contact_;
   bool checked_ = false;
 };

@@ -112,6 +112,7 @@ SoftLegPlan plan_soft_legs(const MuscleLibrary& lib, const BodyModel& model, con
   SoftLegPlan plan;
   plan.tether_frequency_hz = lib.materials.tether_frequency_hz;
   plan.tether_damping_ratio = lib.materials.tether_damping_ratio;
+  plan.bone_cover = lib.materials.bone_cover;
   const Am50Reference ref = am50_reference(model);
   plan.legs = build_leg_muscles(lib, ref, frame_poses(model, poses), mesh, options.sides);
   plan.mass = mass_report(plan.legs.volumes);

@@ -53,6 +53,7 @@ struct SoftLegPlan {
   std::string h_stable_body;               ///< the soft body that sets it
   double tether_frequency_hz = 0.0;        ///< confinement tethers (materials.yaml tether) [Hz]
   double tether_damping_ratio = 0.0;       ///< [-]
+  double bone_cover = 0.0;                 ///< materials.yaml vehicle_contact.bone_cover_mm [m]
   /// Sub-steps needed for a step dt [s] (>= 1).
   int substeps(double dt) const;
 };

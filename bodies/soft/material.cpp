@@ -84,6 +84,7 @@ TissueMaterials read_tissue_materials(const config::Value& root) {
   const config::Value te = root["tether"];
   t.tether_frequency_hz = te["frequency_hz"].number_or(0.0, config::between(0.0, 1000.0, "Hz"));
   t.tether_damping_ratio = te["damping_ratio"].number_or(0.0, config::between(0.0, 2.0));
+  t.bone_cover = root["vehicle_contact"]["bone_cover_mm"].number_or(0.0, config::between(0.0, 100.0, "mm")) * 1e-3;
   return t;
 }
 

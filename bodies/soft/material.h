@@ -57,6 +57,10 @@ struct TissueMaterials {
   /// piece by a spring-damper of this natural frequency [Hz] (0: off) and damping ratio [-] with the node's mass.
   double tether_frequency_hz = 0.0;
   double tether_damping_ratio = 0.0;
+  /// Soft-tissue cover of the bones where the vehicle meets them under soft muscles (materials.yaml
+  /// `vehicle_contact.bone_cover_mm`, UNCONFIRMED) [m]: with the soft leg muscles the vehicle touches the muscle
+  /// volumes node by node and the long-bone pieces as capsules of the bone's periosteal radius plus this cover.
+  double bone_cover = 0.0;
   const TissueMaterial& of(Tissue t) const;
 };
 

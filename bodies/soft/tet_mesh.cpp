@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 
 #include "engine/core/error.h"
 
@@ -151,6 +152,26 @@ SweptMesh sweep_mesh(const std::vector<SweepSection>& sections, int c) {
                                        "fold over each other (centre line too curved for the section size)",
                                        t, out.tet_layer[t], V));
   }
+  return out;
+}
+
+std::vector<std::array<int, 3>> boundary_triangles(const std::vector<std::array<int, 4>>& tets) {
+  // Faces of a positively oriented tetrahedron (0, 1, 2, 3) with outward normals by the right-hand rule.
+  static constexpr int kFaces[4][3] = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+  std::map<std::array<int, 3>, std::pair<int, std::array<int, 3>>> faces;  // sorted nodes -> (count, oriented)
+  for (const auto& t : tets)
+    for (const auto& f : kFaces) {
+      const std::array<int, 3> tri{t[static_cast<std::size_t>(f[0])], t[static_cast<std::size_t>(f[1])],
+                                   t[static_cast<std::size_t>(f[2])]};
+      auto key = tri;
+      std::sort(key.begin(), key.end());
+      auto& e = faces[key];
+      ++e.first;
+      e.second = tri;
+    }
+  std::vector<std::array<int, 3>> out;
+  for (const auto& [key, e] : faces)
+    if (e.first == 1) out.push_back(e.second);
   return out;
 }
 

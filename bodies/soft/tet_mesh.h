@@ -46,6 +46,11 @@ double tet_min_altitude(const TetMesh& m, int t);
 double tet_aspect_ratio(const TetMesh& m, int t);
 Eigen::Vector3d tet_centroid(const TetMesh& m, int t);
 
+/// The boundary of a tetrahedral mesh: every face that belongs to exactly one tetrahedron, as node triples
+/// ordered so that (b - a) x (c - a) points out of the mesh (tetrahedra positively oriented). Sorted by node
+/// indices (deterministic).
+std::vector<std::array<int, 3>> boundary_triangles(const std::vector<std::array<int, 4>>& tets);
+
 /// The (c+1)^2 grid points of the unit disc (elliptical grid mapping), index j (c+1) + i. Requires c >= 1.
 std::vector<Vec2> unit_disc_grid(int cells);
 /// Area of the polygon through the boundary grid points of unit_disc_grid(cells) [-] (< pi).

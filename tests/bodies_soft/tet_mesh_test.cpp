@@ -144,3 +144,35 @@ TEST(SweepMesh, FoldedSectionsAreANumericalError) {
   EXPECT_THROW(sweep_mesh(s, 2), ped::NumericalError);
   EXPECT_THROW(sweep_mesh({s[0]}, 2), ped::InputError);
 }
+
+TEST(BoundaryTriangles, ClosedOutwardSurfaceOfASweptMesh) {
+  // A straight elliptic bar: the boundary is closed (every edge in exactly two triangles, once each way), its
+  // outward area vectors sum to zero, and the divergence theorem gives the mesh volume: V = sum (c . A) / 3 over
+  // the triangles (c the centroid, A the outward area vector).
+  const auto sm = sweep_mesh(straight_sections(5, 0.2, 0.03, 0.02), 3);
+  const auto& m = sm.mesh;
+  const auto tris = boundary_triangles(m.tets);
+  ASSERT_FALSE(tris.empty());
+  // 2 end caps of 2 c^2 triangles plus the side of 4 c x 4 layers quads, 2 triangles each.
+  EXPECT_EQ(tris.size(), 2u * 2 * 9 + 2u * 4 * 3 * 4);
+  std::map<std::pair<int, int>, int> directed;
+  Eigen::Vector3d area_sum = Eigen::Vector3d::Zero();
+  double vol = 0.0;
+  for (const auto& t : tris) {
+    for (int e = 0; e < 3; ++e) ++directed[{t[static_cast<std::size_t>(e)], t[static_cast<std::size_t>((e + 1) % 3)]}];
+    const auto &a = m.nodes[static_cast<std::size_t>(t[0])], &b = m.nodes[static_cast<std::size_t>(t[1])],
+               &c = m.nodes[static_cast<std::size_t>(t[2])];
+    const Eigen::Vector3d A = 0.5 * (b - a).cross(c - a);
+    area_sum += A;
+    vol += ((a + b + c) / 3.0).dot(A) / 3.0;
+  }
+  for (const auto& [e, n] : directed) {
+    EXPECT_EQ(n, 1) << e.first << "-" << e.second;
+    EXPECT_EQ(directed.count({e.second, e.first}), 1u) << e.first << "-" << e.second;
+  }
+  EXPECT_LT(area_sum.norm(), 1e-15);
+  double v_mesh = 0.0;
+  for (int t = 0; t < static_cast<int>(m.tets.size()); ++t) v_mesh += tet_volume(m, t);
+  EXPECT_NEAR(vol, v_mesh, 1e-12 * v_mesh);
+  EXPECT_GT(vol, 0.0);  // outward, not inward
+}

@@ -480,3 +480,126 @@ TEST(VehicleContact, StabilityAndTargetValidation) {
     EXPECT_THAT(e.what(), HasSubstr("vehicle 'simple' contact target 'head': sphere radius must be > 0 m, got -0.1 m"));
   }
 }
+
+namespace {
+// A soft cube of side a (8 nodes, index i + 2j + 4k at lo + (i, j, k) a) as a node-contact target: its 12 outward
+// surface triangles, 1 g per node.
+SoftContactTarget soft_cube(const Vec3& lo, double a, const char* name = "cube") {
+  SoftContactTarget s;
+  s.body = ped::engine::SoftBodyId{0};
+  s.name = name;
+  for (int k = 0; k < 2; ++k)
+    for (int j = 0; j < 2; ++j)
+      for (int i = 0; i < 2; ++i) s.rest_nodes.push_back(lo + a * Vec3(i, j, k));
+  s.node_mass.assign(8, 1e-3);
+  s.surface = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 4, 2}, {2, 4, 6},
+               {1, 3, 5}, {3, 7, 5}, {0, 1, 4}, {1, 5, 4}, {2, 6, 3}, {3, 6, 7}};
+  return s;
+}
+SoftKinematics shifted(const SoftContactTarget& s, const Vec3& d, const Vec3& v) {
+  SoftKinematics k;
+  for (const auto& p : s.rest_nodes) k.x.push_back(p + d);
+  k.v.assign(s.rest_nodes.size(), v);
+  return k;
+}
+}  // namespace
+
+TEST(SoftContact, EachSurfaceNodeCarriesTheZoneLawAsAPressure) {
+  // A 0.1 m soft cube pressed 10 mm flat into the bonnet (z = 0.8): its four bottom nodes penetrate; each takes
+  // (a_i / H) q(delta), a_i its share of the bottom face (a^2/6 or a^2/3 by the triangulation), H = 1.2828 m
+  // the bonnet zone's height along the profile (BLE 0.2 sqrt 2 + bonnet 1.0); so the zone takes a^2 q(delta) / H.
+  const auto m = simple_model();
+  const double a = 0.1, delta = 0.01, H = 0.2 * std::sqrt(2.0) + 1.0;
+  const auto cube = soft_cube(Vec3(0.65, -0.05, 0.8 - delta), a);
+  VehicleContact vc(m, {}, {cube});
+  const auto none = [](BodyId) { return Kinematics{}; };
+  vc.compute(0.0, 1e-4, Pose{}, Kinematics{}, none, [&](ped::engine::SoftBodyId) { return shifted(cube, Vec3::Zero(), Vec3::Zero()); });
+  ASSERT_EQ(vc.node_forces().size(), 4u);
+  double fz = 0.0;
+  for (const auto& f : vc.node_forces()) {
+    EXPECT_LT(f.node, 4);  // the bottom layer
+    EXPECT_NEAR(f.force_W.x(), 0.0, 1e-12);
+    EXPECT_GT(f.force_W.z(), 0.0);
+    const double share = (f.node == 1 || f.node == 2) ? a * a / 3.0 : a * a / 6.0;
+    EXPECT_NEAR(f.force_W.z(), share / H * 1e5 * delta, 1e-9);
+    fz += f.force_W.z();
+  }
+  EXPECT_NEAR(fz, a * a / H * 1e5 * delta, 1e-9);
+  EXPECT_NEAR(vc.zone(1).normal_force, fz, 1e-12);
+  const auto fc = vc.first_contact_soft(0);
+  ASSERT_TRUE(fc.occurred);
+  EXPECT_EQ(fc.zone, 1);
+  EXPECT_EQ(fc.soft, 0);
+  EXPECT_EQ(fc.target, -1);
+  EXPECT_TRUE(vc.first_contact().occurred);
+  // Nothing for a cube beside the car.
+  VehicleContact away(m, {}, {cube});
+  away.compute(0.0, 1e-4, Pose{}, Kinematics{}, none,
+               [&](ped::engine::SoftBodyId) { return shifted(cube, Vec3(-1.0, 0.0, 0.0), Vec3::Zero()); });
+  EXPECT_TRUE(away.node_forces().empty());
+}
+
+TEST(SoftContact, QuasiStaticCycleBalancesWorkStoredAndDissipatedEnergy) {
+  // The cube driven down into the bonnet to 20 mm and back at 0.2 m/s, step 1e-4 s: the work of the node loads
+  // equals minus (stored + dissipated) to O(h) (here 0.5 % of the largest law work); the hysteresis (unloading
+  // stiffness twice the loading slope) dissipates, nothing is left stored once the cube is out.
+  const auto m = simple_model(0.3, 50.0);
+  const auto cube = soft_cube(Vec3(0.65, -0.05, 0.8), 0.1);
+  VehicleContact vc(m, {}, {cube});
+  const double h = 1e-4, v = 0.2;
+  double z = 0.002, law_max = 0.0;
+  const auto none = [](BodyId) { return Kinematics{}; };
+  for (int dir : {-1, 1}) {
+    for (int i = 0; i < 1100; ++i) {
+      const Vec3 vel(0.0, 0.0, dir * v);
+      vc.compute(0.0, h, Pose{}, Kinematics{}, none,
+                 [&](ped::engine::SoftBodyId) { return shifted(cube, Vec3(0.0, 0.0, z - 0.002), vel); });
+      z += dir * v * h;
+      law_max = std::max(law_max, vc.energy().law_work);
+    }
+  }
+  const auto& e = vc.energy();
+  EXPECT_GT(law_max, 0.0);
+  EXPECT_GT(e.hysteresis, 0.1 * law_max);
+  EXPECT_GT(e.damping, 0.0);
+  EXPECT_NEAR(e.stored, 0.0, 1e-12);
+  EXPECT_NEAR(e.work_on_targets + e.work_on_vehicle + e.stored + e.dissipated(), 0.0, 5e-3 * law_max);
+}
+
+TEST(SoftContact, StabilityNamesTheSoftTargetAndBadTargetsAreRefused) {
+  const auto m = simple_model(0.3, 50.0);
+  VehicleContact vc(m, {}, {soft_cube(Vec3::Zero(), 0.1, "soleus_r")});
+  const auto st = vc.stability(1e-4, [](BodyId) { return Kinematics{}; });
+  ASSERT_EQ(st.size(), 4u);
+  EXPECT_EQ(st[0].name, "soleus_r");
+  EXPECT_EQ(st[0].soft, 0);
+  EXPECT_EQ(st[0].target, -1);
+  // rho = (k_max w h^2 + 2 c w h) / m with w = |a_i| / H for the node of largest |a_i| / m_i: nodes 1 and 2 have
+  // |a_i| = a^2 / 2 (shares a^2/3, a^2/3, a^2/6 of three faces); the worst zone is the shortest, the front
+  // (H = 0.1 sqrt 2 + 0.3 m); k_max = the unloading stiffness 2e5 N/m^2.
+  const double w = 0.5 * 0.01 / (0.1 * std::sqrt(2.0) + 0.3);
+  EXPECT_EQ(st[0].zone, 0);
+  EXPECT_NEAR(st[0].stiffness, 2.0e5 * w, 1e-9);
+  EXPECT_NEAR(st[0].mass, 1e-3, 1e-15);
+  EXPECT_NEAR(st[0].rho, (2.0e5 * w * 1e-8 + 2.0 * 50.0 * w * 1e-4) / 1e-3, 1e-12);  // 0.136
+  // At a step 100x larger the node's width is capped at m / (k_max h^2 + 2 c h): rho = 1, stable by construction.
+  const auto st10 = vc.stability(1e-2, [](BodyId) { return Kinematics{}; });
+  EXPECT_NEAR(st10[0].rho, 1.0, 1e-12);
+  auto bad = soft_cube(Vec3::Zero(), 0.1, "soleus_r");
+  bad.surface.push_back({0, 1, 8});
+  try {
+    VehicleContact vbad(m, {}, {bad});
+    FAIL();
+  } catch (const ped::InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("vehicle 'simple' soft contact target 'soleus_r': surface triangle node 8 is not a "
+                                    "node of the body (0..7)"));
+  }
+  bad = soft_cube(Vec3::Zero(), 0.1, "soleus_r");
+  bad.node_mass[3] = 0.0;
+  try {
+    VehicleContact vbad(m, {}, {bad});
+    FAIL();
+  } catch (const ped::InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("vehicle 'simple' soft contact target 'soleus_r': node_mass[3] must be > 0 kg, got 0 kg"));
+  }
+}

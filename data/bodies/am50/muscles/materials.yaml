@@ -58,3 +58,11 @@ soft_body:
 tether:
   frequency_hz: 40
   damping_ratio: 0.5
+
+# Vehicle contact with the soft legs (scenarios/run.cpp, docs/vehicles.md "Soft bodies"): the vehicle touches the
+# muscle volumes node by node, and under them the femur and tibia pieces as capsules of the bone's periosteal radius
+# (data/injury/bone.yaml, outer diameter 28 / 24 mm) plus this cover of skin and subcutaneous tissue, which the model
+# has no volume for. Where no muscle lies (the anterior shin) the bumper meets the bone through the cover alone.
+# UNCONFIRMED engineering estimate: 5 mm, of the order of the soft tissue over the anterior tibial crest.
+vehicle_contact:
+  bone_cover_mm: 5
