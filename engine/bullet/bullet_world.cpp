@@ -24,6 +24,9 @@
 //    and six_dof; btPoint2PointConstraint for a ball without limits. Joint frames are expressed in P. The world side
 //    of a joint is a per-world static body (never Bullet's shared btTypedConstraint::getFixedBody()).
 //    Reactions come from btJointFeedback (zeroed by the solver each step).
+//  * Collision: Bullet's algorithms, except that a body's test against a ground plane and a pair of bodies are
+//    skipped while the test cannot add, refresh or remove a contact point (CompoundPlaneAlgorithm,
+//    CompoundCompoundAlgorithm; results stay Bullet's bit for bit, at half its collision time in the AM50 run).
 //  * Globals: none of Bullet's g* callbacks are set. One world per thread (no BT_THREADSAFE).
 //
 // Deformable world (issue 5; the Bullet 3.24 sources read for this: btDeformableMultiBodyDynamicsWorld.cpp,
@@ -128,6 +131,8 @@ constexpr int kNodalForceType = 1000000;
 /// Half sizes of the box that stands in for the ground's half-space for soft bodies [m] (top face at the
 /// ground height; only nodes inside its bounding box, i.e. at or below the ground, are tested against it).
 constexpr double kSoftGroundHalfWidth = 1000.0, kSoftGroundHalfDepth = 1.0;
+/// Elements of the collision configuration's pools of manifolds and of collision algorithms (see BulletWorld()).
+constexpr int kPoolSize = 256;
 
 /// btDeformableBodySolver with settable Krylov settings (protected in Bullet; dependencies.md pitfall 5).
 struct TunableDeformableSolver : btDeformableBodySolver {
@@ -395,6 +400,134 @@ btMatrix3x3 anchor_impulse_matrix(btScalar im_n, btScalar im_b, const btMatrix3x
   return K.inverse();
 }
 
+/// Bullet's algorithm for a body (compound) against a ground plane, with the per-child tests skipped while they
+/// cannot change anything. Every body overlaps the plane's infinite box, so Bullet tests every child shape of every
+/// body against the plane in every step (a third of the collision time of the AM50 run, measured). The test is
+/// skipped when (a) every child has its algorithm and manifold (so no manifold is created later, and the order of
+/// the manifolds, which is the solver's order of the contacts, stays Bullet's), (b) none of those manifolds holds a
+/// point (so there is nothing to refresh) and (c) the body's broadphase box (its shape's box at the current pose,
+/// grown by Bullet's contact-breaking threshold, refreshed at the start of every collision pass) lies farther from
+/// the plane than twice the largest breaking threshold of those manifolds (a child test adds a point only below
+/// that distance, for the child's support point, which is a point of the child and so of the box; the perturbed
+/// tests of polyhedral children also measure a point of the child in its actual pose). Bullet's processCollision
+/// would then add, refresh and remove nothing, so results are bit-identical.
+class CompoundPlaneAlgorithm final : public btCompoundCollisionAlgorithm {
+ public:
+  CompoundPlaneAlgorithm(const btCollisionAlgorithmConstructionInfo& ci, const btCollisionObjectWrapper* w0,
+                         const btCollisionObjectWrapper* w1, bool swapped)
+      : btCompoundCollisionAlgorithm(ci, w0, w1, swapped) {}
+
+  void processCollision(const btCollisionObjectWrapper* w0, const btCollisionObjectWrapper* w1,
+                        const btDispatcherInfo& info, btManifoldResult* out) override {
+    if (clear_of_plane(m_isSwapped ? w1 : w0, m_isSwapped ? w0 : w1, *out)) return;
+    btCompoundCollisionAlgorithm::processCollision(w0, w1, info, out);
+  }
+
+  /// Bullet's create function for (compound, plane) or, swapped, (plane, compound). The memory comes from
+  /// btAlignedAlloc, not the dispatcher's pool (its slots are sized for Bullet's own algorithms);
+  /// btCollisionDispatcher::freeCollisionAlgorithm frees memory from outside its pool with btAlignedFree.
+  class CreateFunc final : public btCollisionAlgorithmCreateFunc {
+   public:
+    explicit CreateFunc(bool swapped) : swapped_(swapped) {}
+    btCollisionAlgorithm* CreateCollisionAlgorithm(btCollisionAlgorithmConstructionInfo& ci,
+                                                   const btCollisionObjectWrapper* w0,
+                                                   const btCollisionObjectWrapper* w1) override {
+      void* mem = btAlignedAlloc(sizeof(CompoundPlaneAlgorithm), 16);
+      return new (mem) CompoundPlaneAlgorithm(ci, w0, w1, swapped_);
+    }
+
+   private:
+    bool swapped_;
+  };
+
+ private:
+  bool clear_of_plane(const btCollisionObjectWrapper* body, const btCollisionObjectWrapper* plane,
+                      const btManifoldResult& out) {
+    const auto* compound = static_cast<const btCompoundShape*>(body->getCollisionShape());
+    if (compound->getUpdateRevision() != m_compoundShapeRevision ||
+        m_childCollisionAlgorithms.size() != compound->getNumChildShapes() || out.m_closestPointDistanceThreshold > 0)
+      return false;
+    btScalar threshold = 0;
+    for (int i = 0; i < m_childCollisionAlgorithms.size(); ++i) {
+      if (m_childCollisionAlgorithms[i] == nullptr) return false;
+      manifolds_.resize(0);
+      m_childCollisionAlgorithms[i]->getAllContactManifolds(manifolds_);
+      if (manifolds_.size() == 0) return false;
+      for (int m = 0; m < manifolds_.size(); ++m) {
+        if (manifolds_[m]->getNumContacts() > 0) return false;
+        threshold = std::max(threshold, manifolds_[m]->getContactBreakingThreshold());
+      }
+    }
+    const btBroadphaseProxy* box = body->getCollisionObject()->getBroadphaseHandle();
+    if (box == nullptr) return false;
+    const auto* ps = static_cast<const btStaticPlaneShape*>(plane->getCollisionShape());
+    const btTransform& X_WG = plane->getWorldTransform();
+    const btVector3 n = X_WG.getBasis() * ps->getPlaneNormal();
+    btScalar d = -(ps->getPlaneConstant() + n.dot(X_WG.getOrigin()));  // lowest point of the box above the plane
+    for (int k = 0; k < 3; ++k) d += std::min(n[k] * box->m_aabbMin[k], n[k] * box->m_aabbMax[k]);
+    return d > 2 * threshold + 1e-6;
+  }
+
+  btManifoldArray manifolds_;  // scratch
+};
+
+/// Bullet's algorithm for a pair of bodies (compounds), with the pair skipped while it cannot change anything. The
+/// broadphase keeps a pair while the bodies' fattened boxes overlap (about 60 pairs per step in the AM50 run, only a
+/// few with contacts). A pair is skipped when (a) it holds no manifold and (b) the bodies' broadphase boxes (see
+/// CompoundPlaneAlgorithm) are disjoint. Every child's box lies in its body's box, and Bullet tests children only
+/// when their boxes overlap, so it would create, process and remove nothing; results are bit-identical. (a) is read
+/// through getAllContactManifolds(): every child algorithm of a convex pair makes its manifold when it is first
+/// processed.
+/// A compound whose shape changed (update revision) is left to Bullet.
+class CompoundCompoundAlgorithm final : public btCompoundCompoundCollisionAlgorithm {
+ public:
+  CompoundCompoundAlgorithm(const btCollisionAlgorithmConstructionInfo& ci, const btCollisionObjectWrapper* w0,
+                            const btCollisionObjectWrapper* w1)
+      : btCompoundCompoundCollisionAlgorithm(ci, w0, w1, false),
+        revision0_(static_cast<const btCompoundShape*>(w0->getCollisionShape())->getUpdateRevision()),
+        revision1_(static_cast<const btCompoundShape*>(w1->getCollisionShape())->getUpdateRevision()) {}
+
+  void processCollision(const btCollisionObjectWrapper* w0, const btCollisionObjectWrapper* w1,
+                        const btDispatcherInfo& info, btManifoldResult* out) override {
+    if (apart(w0, w1, *out)) return;
+    btCompoundCompoundCollisionAlgorithm::processCollision(w0, w1, info, out);
+  }
+
+  /// Memory from btAlignedAlloc (see CompoundPlaneAlgorithm::CreateFunc).
+  class CreateFunc final : public btCollisionAlgorithmCreateFunc {
+   public:
+    btCollisionAlgorithm* CreateCollisionAlgorithm(btCollisionAlgorithmConstructionInfo& ci,
+                                                   const btCollisionObjectWrapper* w0,
+                                                   const btCollisionObjectWrapper* w1) override {
+      void* mem = btAlignedAlloc(sizeof(CompoundCompoundAlgorithm), 16);
+      return new (mem) CompoundCompoundAlgorithm(ci, w0, w1);
+    }
+  };
+
+ private:
+  bool apart(const btCollisionObjectWrapper* w0, const btCollisionObjectWrapper* w1, const btManifoldResult& out) {
+    const auto* c0 = static_cast<const btCompoundShape*>(w0->getCollisionShape());
+    const auto* c1 = static_cast<const btCompoundShape*>(w1->getCollisionShape());
+    if (c0->getUpdateRevision() != revision0_ || c1->getUpdateRevision() != revision1_ ||
+        c0->getDynamicAabbTree() == nullptr || c1->getDynamicAabbTree() == nullptr ||
+        out.m_closestPointDistanceThreshold > 0)
+      return false;
+    manifolds_.resize(0);
+    getAllContactManifolds(manifolds_);
+    if (manifolds_.size() > 0) return false;
+    const btBroadphaseProxy* b0 = w0->getCollisionObject()->getBroadphaseHandle();
+    const btBroadphaseProxy* b1 = w1->getCollisionObject()->getBroadphaseHandle();
+    if (b0 == nullptr || b1 == nullptr) return false;
+    constexpr btScalar gap = 1e-6;  // [m], far above the rounding of the box computations
+    for (int k = 0; k < 3; ++k)
+      if (b0->m_aabbMin[k] > b1->m_aabbMax[k] + gap || b1->m_aabbMin[k] > b0->m_aabbMax[k] + gap) return true;
+    return false;
+  }
+
+  int revision0_, revision1_;
+  btManifoldArray manifolds_;  // scratch
+};
+
 /// Velocities of every rigid body at the start of the current deformable-world step, before the step's
 /// loads and gravity were integrated into them (indexed by BodyId; see LimitedJoint).
 struct StartVelocity {
@@ -455,6 +588,11 @@ struct BodyRec {
   // from 2 cm); a convex box gives the exact signed distance.
   std::unique_ptr<btCollisionShape> soft_ground_shape;
   std::unique_ptr<btRigidBody> soft_ground;
+  // State of a dynamic or fixed body in B as do_body_state() last converted it from Bullet's P frame (the
+  // conversion, a matrix-to-quaternion and two pose products, is asked for up to ~100 times per body and step);
+  // valid until the next step or do_set_body_state() of this body.
+  mutable BodyState state;
+  mutable bool state_valid = false;
 };
 
 struct JointRec {
@@ -483,12 +621,20 @@ class BulletWorld final : public World, private StepHooks {
  public:
   explicit BulletWorld(const WorldSettings& s) : World(s) {
     const bool deformable = s.bullet_deformable_world;
+    // Pools of kPoolSize manifolds and collision algorithms (Bullet's 4096 each cost ~15 ms of page faults per
+    // world; the AM50 run uses ~45 manifolds); Bullet allocates from the heap beyond a pool.
+    btDefaultCollisionConstructionInfo pools;
+    pools.m_defaultMaxPersistentManifoldPoolSize = kPoolSize;
+    pools.m_defaultMaxCollisionAlgorithmPoolSize = kPoolSize;
     if (deformable) {
-      config_ = std::make_unique<btSoftBodyRigidBodyCollisionConfiguration>();
+      config_ = std::make_unique<btSoftBodyRigidBodyCollisionConfiguration>(pools);
     } else {
-      config_ = std::make_unique<btDefaultCollisionConfiguration>();
+      config_ = std::make_unique<btDefaultCollisionConfiguration>(pools);
     }
     dispatcher_ = std::make_unique<btCollisionDispatcher>(config_.get());
+    dispatcher_->registerCollisionCreateFunc(COMPOUND_SHAPE_PROXYTYPE, STATIC_PLANE_PROXYTYPE, &compound_plane_);
+    dispatcher_->registerCollisionCreateFunc(STATIC_PLANE_PROXYTYPE, COMPOUND_SHAPE_PROXYTYPE, &plane_compound_);
+    dispatcher_->registerCollisionCreateFunc(COMPOUND_SHAPE_PROXYTYPE, COMPOUND_SHAPE_PROXYTYPE, &compound_compound_);
     broadphase_ = std::make_unique<btDbvtBroadphase>();
     if (deformable) {
       auto dbs = std::make_unique<TunableDeformableSolver>();
@@ -994,8 +1140,10 @@ class BulletWorld final : public World, private StepHooks {
         if (nodal_loads[s][k] != Vec3::Zero()) loads_s.emplace_back(&soft_[s].psb->m_nodes[k], bt(nodal_loads[s][k]));
     }
     world_->stepSimulation(h, 0, h);
-    for (auto& r : bodies_)
+    for (auto& r : bodies_) {
+      r.state_valid = false;
       if (r.motion == Motion::kinematic) r.X_WB = advance(r.X_WB, r.v, r.w, h);
+    }
     for (auto& r : soft_) {
       auto& anchors = r.psb->m_deformableAnchors;
       for (int k = 0; k < anchors.size(); ++k) {
@@ -1037,17 +1185,21 @@ class BulletWorld final : public World, private StepHooks {
       s.angular_velocity = r.w;
       return s;
     }
+    if (r.state_valid) return r.state;
     const Pose X_PB = Pose{Vec3::Zero(), r.q_BP}.inverse();
     s.pose = eig(r.rb->getWorldTransform()) * X_PB;
     if (r.motion == Motion::dynamic) {
       s.linear_velocity = eig(r.rb->getLinearVelocity());
       s.angular_velocity = eig(r.rb->getAngularVelocity());
     }
+    r.state = s;
+    r.state_valid = true;
     return s;
   }
 
   void do_set_body_state(BodyId b, const BodyState& s) override {
     BodyRec& r = bodies_[b.value];
+    r.state_valid = false;
     const btTransform X_WP = bt(s.pose * Pose{Vec3::Zero(), r.q_BP});
     r.rb->setCenterOfMassTransform(X_WP);  // also refreshes the world inertia tensor
     if (r.motion == Motion::kinematic) {
@@ -1101,6 +1253,9 @@ class BulletWorld final : public World, private StepHooks {
   }
 
  private:
+  // collision algorithms (outlive dispatcher_)
+  CompoundPlaneAlgorithm::CreateFunc compound_plane_{false}, plane_compound_{true};
+  CompoundCompoundAlgorithm::CreateFunc compound_compound_;
   std::unique_ptr<btCollisionConfiguration> config_;
   std::unique_ptr<btCollisionDispatcher> dispatcher_;
   std::unique_ptr<btBroadphaseInterface> broadphase_;
