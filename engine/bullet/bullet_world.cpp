@@ -204,6 +204,33 @@ class NeoHookeanForce : public btDeformableNeoHookeanForce {
     return energy;
   }
 
+  /// Elastic energy of psb at its nodes' m_q [J], with F, J and I_C computed here as btSoftBody::updateDeformation()
+  /// computes them (same expressions, so the same bits), without its per-tetrahedron rotation extraction (an
+  /// iteration from the identity that the Neo-Hookean law does not use; it cost 12 % of a soft impact run when the
+  /// energy was sampled at 10 kHz). psb's own scratch is left alone.
+  double energy_at_nodes(const btSoftBody* psb) {
+    btSoftBody::TetraScratch s;
+    double energy = 0;
+    for (int j = 0; j < psb->m_tetras.size(); ++j) {
+      const btSoftBody::Tetra& t = psb->m_tetras[j];
+      const btVector3 c1 = t.m_n[1]->m_q - t.m_n[0]->m_q;
+      const btVector3 c2 = t.m_n[2]->m_q - t.m_n[0]->m_q;
+      const btVector3 c3 = t.m_n[3]->m_q - t.m_n[0]->m_q;
+      const btMatrix3x3 Ds(c1.getX(), c2.getX(), c3.getX(), c1.getY(), c2.getY(), c3.getY(), c1.getZ(), c2.getZ(),
+                           c3.getZ());
+      s.m_F = Ds * t.m_Dm_inverse;
+      s.m_J = s.m_F.determinant();
+      const btMatrix3x3 C = s.m_F.transpose() * s.m_F;
+      s.m_trace = C[0].getX() + C[1].getY() + C[2].getZ();
+      if (!per_tet_.empty()) {
+        m_mu = per_tet_[static_cast<std::size_t>(j)][0];
+        m_lambda = per_tet_[static_cast<std::size_t>(j)][1];
+      }
+      energy += t.m_element_measure * elasticEnergyDensity(s);
+    }
+    return energy;
+  }
+
   /// Elastic energy of the undeformed body (Bullet's density is not zero at rest) [J].
   double rest_energy(const btSoftBody* psb) {
     btSoftBody::TetraScratch rest;
@@ -1084,9 +1111,9 @@ class BulletWorld final : public World, private StepHooks {
 
   double do_soft_elastic_energy(SoftBodyId sb) const override {
     const SoftRec& r = soft_[sb.value];
-    r.psb->updateDeformation();  // scratch F, J, I_C from m_q (= m_x between steps); recomputed by every step
-    // Bullet's energy density is not zero at rest (psi(1) = 9 mu_b^2 / (32 lambda_b) - mu_b/2 log 4): removed
-    return r.material->totalElasticEnergy(settings().dt / settings().substeps) - r.rest_energy;
+    // From m_q (= m_x between steps). Bullet's energy density is not zero at rest (psi(1) = 9 mu_b^2 / (32 lambda_b)
+    // - mu_b/2 log 4): removed.
+    return r.material->energy_at_nodes(r.psb) - r.rest_energy;
   }
 
   SoftAnchorLoad do_soft_anchor_load(SoftBodyId sb, BodyId b) const override {
