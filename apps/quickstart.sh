@@ -39,7 +39,8 @@ cmake --build "$build" -j "$jobs"
 
 case "$mode" in
   run)
-    # The default impact scenario: the paper's case, FCR at 20 km/h against the passive AM50 pedestrian.
+    # The default impact scenario: the paper's case, FCR at 20 km/h against the passive AM50 pedestrian with the
+    # soft leg-muscle volumes (about 20 s).
     out="$root/results/paper-fcr-20kmh"
     "$build/apps/pedimpact" run "$root/scenarios/paper-fcr-20kmh.yaml" -o "$out"
     echo "quickstart: results are in $out (open $out/report.html)"

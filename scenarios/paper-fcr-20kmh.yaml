@@ -6,9 +6,20 @@ body:
   model: am50
   posture: tb024_midstance
   struck_side: right
-  # The rigid body (about 1 s per run); --set body.soft_muscles=true adds the soft leg-muscle volumes (the bullet
-  # default; about a minute per run).
-  soft_muscles: false
+  # soft_muscles is left to its default: the soft leg-muscle volumes on bullet (the paper's passive 3D muscle
+  # matrix; the vehicle touches their surface nodes), the rigid body on ode. --set body.soft_muscles=false runs the
+  # rigid body on bullet (about 1 s per run).
+  # Muscle mesh for the impact: 8 elements per length, 2 x 2 cross-section cells (1620 nodes, 3840 tetrahedra;
+  # about 20 s per run). Mesh study of this case (measured, FCR 20 km/h, 1 kHz output):
+  #   mesh   nodes  HIC15  head impact  tibia My peak  femur My peak  wall
+  #   8/2     1620  258.5   215.2 ms     258 N m        219 N m        20 s
+  #   12/3    4160  270.9   216.3 ms     254 N m        221 N m        51 s   (the muscle library's default)
+  #   16/4    8500  272.5   218.4 ms     250 N m        218 N m       151 s
+  # 8/2 is within 5.1 % (HIC15), 1.5 % (head impact time) and 3.2 % (bone moments) of 16/4; set 12/3 or finer
+  # with --set body.muscle_mesh.elements_per_length=12 --set body.muscle_mesh.cross_section_cells=3.
+  muscle_mesh:
+    elements_per_length: 8
+    cross_section_cells: 2
 muscles:
   representation: passive
 vehicle:

@@ -850,6 +850,20 @@ bool run_scenario(const Scenario& s, output::RunDirectory& out, const RunOptions
     r.facts.push_back({"tibia bending moment peak", num("tibia_moment_peak_Nm", "{:.0f} N·m")});
     r.facts.push_back({"knee bending max", num("knee_bending_max_deg", "{:.1f}°")});
     r.facts.push_back({"bone fracture predicted", any_fracture ? "yes" : "no"});
+    if (sm.contains("vehicle_soft_contact")) {
+      const auto& sc = sm["vehicle_soft_contact"];
+      r.facts.push_back(
+          {"vehicle contact on the soft muscles",
+           fmt::format("{} surface nodes of {} volumes (bones under them at bone radius + {:g} mm); first: {}; "
+                       "node force peak {:.0f} N at {:.1f} ms",
+                       sc["surface_nodes"].get<std::size_t>(), sc["soft_bodies"].get<std::size_t>(),
+                       1e3 * sc["bone_cover_m"].get<double>(),
+                       sc["first_contact_body"].is_string()
+                           ? fmt::format("{} at {:.2f} ms", sc["first_contact_body"].get<std::string>(),
+                                         1e3 * sc["first_contact_s"].get<double>())
+                           : std::string("none"),
+                       sc["peak_normal_force_N"].get<double>(), 1e3 * sc["peak_time_s"].get<double>())});
+    }
     r.facts.push_back({"energy balance error (max)", fmt::format("{:.2f} %", 100 * energy_error_max)});
 
     std::vector<double> t_ms;

@@ -7,7 +7,8 @@ body:
   posture: tb024_midstance
   struck_side: right
   # The rigid body (about 1 s per run); --set body.soft_muscles=true adds the soft leg-muscle volumes (the bullet
-  # default; about a minute per run).
+  # default; about 50 s per run with the library's 12/3 mesh, about 20 s with --set body.muscle_mesh.
+  # elements_per_length=8 --set body.muscle_mesh.cross_section_cells=2, see paper-fcr-20kmh.yaml).
   soft_muscles: false
 vehicle:
   type: fcr
