@@ -341,9 +341,11 @@ std::vector<std::vector<double>> passive_joint_loads(const AssembledBody& body, 
 }
 
 void apply_passive_loads(en::World& world, const AssembledBody& body) {
+  apply_passive_loads(world, body, passive_joint_loads(body, joint_state(world, body)));
+}
+
+void apply_passive_loads(en::World& world, const AssembledBody& body, const std::vector<std::vector<double>>& loads) {
   const BodyModel& m = body.model;
-  const JointState s = joint_state(world, body);
-  const auto loads = passive_joint_loads(body, s);
   for (std::size_t i = 0; i < m.joints.size(); ++i) {
     const JointMapping& map = body.mapping[i];
     Vec3 tau = Vec3::Zero(), f = Vec3::Zero();

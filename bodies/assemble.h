@@ -93,6 +93,9 @@ std::vector<std::vector<double>> passive_joint_loads(const AssembledBody& body, 
 /// Applies, for the next step: the passive joint laws (+ posture holding if enabled) and the patellar
 /// ligaments. Call once before every world.step().
 void apply_passive_loads(engine::World& world, const AssembledBody& body);
+/// The same with the joint loads already computed by passive_joint_loads() for the current state (saves the
+/// joint-state query when the caller has it).
+void apply_passive_loads(engine::World& world, const AssembledBody& body, const std::vector<std::vector<double>>& loads);
 
 /// Conversions between the body-model Pose and the engine Pose (same meaning: X_outer_inner).
 engine::Pose to_engine_pose(const Pose& p);

@@ -207,6 +207,7 @@ bool run_scenario(const Scenario& s, output::RunDirectory& out, const RunOptions
   ws.backend = s.simulation.backend;
   ws.dt = dt;
   ws.substeps = s.simulation.substeps;
+  ws.solver_iterations = s.simulation.solver_iterations;
   // Soft leg muscles (issue 5): built in the posture of t = 0, their mass taken out of the bones; the world's
   // sub-step is chosen so that every soft body is stable.
   std::optional<bodies::soft::SoftLegPlan> soft_plan;
@@ -333,6 +334,13 @@ bool run_scenario(const Scenario& s, output::RunDirectory& out, const RunOptions
   std::vector<double> head_t, ax, ay, az;        // every step
   std::vector<double> sample_t;                  // output samples
   std::map<std::string, std::vector<double>> rec;  // named report traces at the output samples
+  // Joint coordinates resolved once (joint, coordinate) and their report traces (std::map nodes are stable).
+  std::vector<std::pair<int, int>> coord_index;
+  std::vector<std::vector<double>*> coord_rec;
+  for (const auto& c : coord_names) {
+    coord_index.push_back(body.model.coordinate(c));
+    coord_rec.push_back(&rec[c]);
+  }
   std::vector<SectionTrace> sections(body.model.sections.size());
   struct Snapshot {
     double t;
@@ -451,13 +459,13 @@ bool run_scenario(const Scenario& s, output::RunDirectory& out, const RunOptions
 
     row.assign(1, t);
     const auto js = bodies::joint_state(*world, body);
-    for (const auto& c : coord_names) {
-      const auto [j, k] = body.model.coordinate(c);
+    for (std::size_t ci = 0; ci < coord_names.size(); ++ci) {
+      const auto [j, k] = coord_index[ci];
       const double q = js.q[static_cast<std::size_t>(j)][static_cast<std::size_t>(k)];
       row.push_back(body.model.joints[static_cast<std::size_t>(j)].coords[static_cast<std::size_t>(k)].translation
                         ? q
                         : units::to_deg(q));
-      rec[c].push_back(row.back());
+      coord_rec[ci]->push_back(row.back());
     }
     for (char sd : {'r', 'l'}) {
       row.push_back(units::to_deg(bodies::included_knee_angle(body.model, poses, sd)));
@@ -590,7 +598,7 @@ bool run_scenario(const Scenario& s, output::RunDirectory& out, const RunOptions
     auto js = bodies::joint_state(*world, body);  // carried from one step's end to the next step's start
     for (step = 1; step <= n_steps; ++step) {
       const auto loads = bodies::passive_joint_loads(body, js);
-      bodies::apply_passive_loads(*world, body);
+      bodies::apply_passive_loads(*world, body, loads);
       bodies::soft::apply_tethers(*world, body, soft, tethers, dt);
       if (car) {
         car->before_step(*world);

@@ -73,6 +73,7 @@ Scenario parse_scenario(const std::string& text, const std::string& name, const 
   s.simulation.dt_s = sim["dt_s"].number_or(1.0e-4, cfg::between(1.0e-7, 1.0e-2, "s"));
   s.simulation.duration_s = sim["duration_s"].number_or(0.3, cfg::between(1.0e-6, 100.0, "s"));
   s.simulation.substeps = static_cast<int>(sim["substeps"].integer_or(2, cfg::between(1, 64)));
+  s.simulation.solver_iterations = static_cast<int>(sim["solver_iterations"].integer_or(50, cfg::between(1, 1000)));
   if (s.simulation.dt_s > s.simulation.duration_s)
     sim["dt_s"].error(fmt::format("must not exceed simulation.duration_s ({:g} s), found {:g} s", s.simulation.duration_s,
                                   s.simulation.dt_s));

@@ -25,6 +25,8 @@
 //     duration_s: > 0                            [0.3]
 //     substeps: 1..64                            [2]  internal engine steps per dt (the AM50 bone springs need 2
 //                                                      at dt = 1e-4 s; loads of our own code are held over them)
+//     solver_iterations: 1..1000                 [50]  Bullet SI / ODE QuickStep iterations per sub-step (ODE's
+//                                                      default world_step stepper is direct and ignores it)
 //   ground:
 //     friction: >= 0                             [0.3]  (TB024 boundary conditions, tb024-and-pedestrian-data.md §2.3)
 //   output:
@@ -77,6 +79,7 @@ struct SimulationSpec {
   double dt_s = 1.0e-4;
   double duration_s = 0.3;
   int substeps = 2;  ///< engine sub-steps per dt [-]
+  int solver_iterations = 50;  ///< constraint-solver iterations per sub-step [-] (engine::WorldSettings)
 };
 
 struct OutputSpec {

@@ -133,6 +133,13 @@ TEST_F(ScenarioLoader, MuscleMeshAndVtkKeys) {
               HasSubstr("output.vtk_sample_rate_hz: must be <= 1/simulation.dt_s (10000 Hz), found 20000 Hz"));
 }
 
+TEST_F(ScenarioLoader, SolverIterations) {
+  EXPECT_EQ(parse_scenario(kPaper, "s.yaml", {}, dir_.string()).simulation.solver_iterations, 50);
+  EXPECT_EQ(parse_scenario(kPaper, "s.yaml", {"simulation.solver_iterations=20"}, dir_.string()).simulation.solver_iterations, 20);
+  EXPECT_THAT(error_of(kPaper, {"simulation.solver_iterations=0"}),
+              HasSubstr("simulation.solver_iterations: expected a whole number in [1, 1000], found 0"));
+}
+
 TEST_F(ScenarioLoader, CrossFieldChecks) {
   EXPECT_THAT(error_of("simulation: {dt_s: 0.005, duration_s: 0.001}\n"),
               HasSubstr("simulation.dt_s: must not exceed simulation.duration_s (0.001 s), found 0.005 s"));
