@@ -322,7 +322,7 @@ bool run_scenario(const Scenario& s, output::RunDirectory& out, const RunOptions
   if (car)
     for (const auto& z : vmodel.zones) ts_cols.push_back("contact_" + z.name + "_N");
   for (const char* e : {"kinetic_J", "potential_J", "elastic_J", "contact_stored_J", "vehicle_work_J", "joint_work_J",
-                        "contact_dissipated_J", "spring_damping_J", "body_contact_dissipated_est_J", "joint_constraint_work_J",
+                        "contact_dissipated_J", "spring_damping_J", "body_contact_dissipated_J", "joint_constraint_work_J",
                         "error_J"})
     ts_cols.push_back(std::string("energy_") + e);
 
@@ -332,6 +332,8 @@ bool run_scenario(const Scenario& s, output::RunDirectory& out, const RunOptions
 
   // Records kept for the summary and the report.
   std::vector<double> head_t, ax, ay, az;        // every step
+  std::vector<char> head_contact;                // every step: the head touched the vehicle
+  std::string hic_warning;                       // set when the HIC15 window holds no head contact
   std::vector<double> sample_t;                  // output samples
   std::map<std::string, std::vector<double>> rec;  // named report traces at the output samples
   // Joint coordinates resolved once (joint, coordinate) and their report traces (std::map nodes are stable).
@@ -359,14 +361,13 @@ bool run_scenario(const Scenario& s, output::RunDirectory& out, const RunOptions
   // contact on the pedestrian + work of the passive joint loads (elastic and damping, applied by our code).
   // Dissipation reported: vehicle contact (hysteresis, damping, friction: inside W_vehicle), passive joint damping
   // (inside W_joints), the joints' constraint reactions (hard limits, W_constraints), bone-spring damping
-  // (D_springs), the rigid contacts' damping and friction (estimated, below), the soft muscles' tethers. The
-  // residual contains what is not reported (contact impulses beyond the estimate, soft anchors and contacts).
+  // (D_springs), the engine's rigid contacts (D_contacts, below), the soft muscles' tethers. The residual contains
+  // what is not reported (soft anchors, soft-rigid contacts) and the O(h) error of the held loads.
   double joint_work = 0.0;
-  // Rigid body-ground and body-body contacts (the engine's compliant contacts, settings().contact): dissipation
-  // estimated per step from the reported contacts as dt (c v_n^2 + mu F_n |v_t|), the normal damper and sliding
-  // Coulomb friction at the contact point's relative velocity (an estimate: the engines do not report the friction
-  // force nor the constraint impulses).
+  // Rigid body-ground and body-body contacts (the engine's own contacts): minus the work of their normal and
+  // friction impulses as the engines report it per sub-step (World::contact_work()).
   double body_contact_dissipated = 0.0;
+  const double contact_work0 = world->contact_work();
   // Work of the joints' constraint reactions (hard limits and the engines' position correction; ideal locked
   // directions do no work): per step, the reaction the engine reports (body1 on body2 at the J2 origin) times the
   // mean relative velocity of body2 with respect to body1 there over the step.
@@ -395,20 +396,6 @@ bool run_scenario(const Scenario& s, output::RunDirectory& out, const RunOptions
       joint_rel_prev[i] = now;
     }
     return work;
-  };
-  const auto contact_dissipation_step = [&]() {
-    const double c = world->settings().contact.damping;
-    double p = 0.0;
-    for (const auto& k : world->contacts()) {
-      Vec3 v = world->point_velocity(k.body1, k.point);
-      if (k.body2.valid()) v -= world->point_velocity(k.body2, k.point);
-      const double vn = v.dot(k.normal);
-      const Vec3 vt = v - vn * k.normal;
-      const double mu = world->body_desc(k.body1).material.friction *
-                        (k.body2.valid() ? world->body_desc(k.body2).material.friction : 1.0);
-      p += c * vn * vn + mu * k.normal_force * vt.norm();
-    }
-    return p * dt;
   };
   // Energies of the whole pedestrian: rigid bodies plus soft-body nodes (kinetic, gravity, strain).
   const auto soft_sum = [&](double (engine::World::*f)(engine::SoftBodyId) const) {
@@ -600,9 +587,11 @@ bool run_scenario(const Scenario& s, output::RunDirectory& out, const RunOptions
       const auto loads = bodies::passive_joint_loads(body, js);
       bodies::apply_passive_loads(*world, body, loads);
       bodies::soft::apply_tethers(*world, body, soft, tethers, dt);
+      bool head_touches = false;  // the head is in contact with the vehicle over this step
       if (car) {
         car->before_step(*world);
         car_stepped = true;
+        for (const auto& c : car->contact().contacts()) head_touches |= c.body == head;
       }
       const auto t_step0 = std::chrono::steady_clock::now();
       world->step();
@@ -613,7 +602,7 @@ bool run_scenario(const Scenario& s, output::RunDirectory& out, const RunOptions
         for (std::size_t k = 0; k < loads[j].size(); ++k)
           joint_work += loads[j][k] * 0.5 * (js.qdot[j][k] + js1.qdot[j][k]) * dt;
       js = std::move(js1);
-      body_contact_dissipated += contact_dissipation_step();
+      body_contact_dissipated = -(world->contact_work() - contact_work0);
       joint_constraint_work += joint_constraint_work_step();
 
       const Vec3 v_head = world->linear_velocity(head);
@@ -622,6 +611,7 @@ bool run_scenario(const Scenario& s, output::RunDirectory& out, const RunOptions
       if (!a.allFinite() || !std::isfinite(world->kinetic_energy()))
         throw NumericalError(fmt::format("the solution is no longer finite at t = {:.6f} s (step {})", world->time(), step));
       head_t.push_back(world->time());
+      head_contact.push_back(head_touches ? 1 : 0);
       ax.push_back(a.x());
       ay.push_back(a.y());
       az.push_back(a.z());
@@ -677,10 +667,10 @@ bool run_scenario(const Scenario& s, output::RunDirectory& out, const RunOptions
   sm["energy_error_max"] = energy_error_max;
   sm["energy_error_max_J"] = energy_error_abs;
   sm["energy_error_note"] =
-      "max over time of |E - E0 - W_vehicle - W_joints - W_constraints + D_springs + D_contacts,est + D_tethers| / max over time of (vehicle "
-      "work, kinetic energy, 1 J); W_constraints is the work of the joints' reported constraint reactions (hard limits), D_contacts,est "
-      "estimates the rigid contacts' damping and sliding friction from the reported contacts; the residual holds what is not reported "
-      "(contact impulses beyond the estimate, soft-body anchors and soft contacts)";
+      "max over time of |E - E0 - W_vehicle - W_joints - W_constraints + D_springs + D_contacts + D_tethers| / max over time of (vehicle "
+      "work, kinetic energy, 1 J); W_constraints is the work of the joints' reported constraint reactions (hard limits), D_contacts "
+      "minus the work of the engine's rigid contact impulses (normal and friction); the residual holds what is not reported "
+      "(soft-body anchors and soft-rigid contacts) and the O(h) error of loads held over a step";
 
   const bool enough_head = head_t.size() >= 16;
   injury::HeadAssessment head_res;
@@ -698,6 +688,44 @@ bool run_scenario(const Scenario& s, output::RunDirectory& out, const RunOptions
     sm["hic15"] = head_res.hic15.value;
     sm["hic15_t1_s"] = head_res.hic15.t1_s;
     sm["hic15_t2_s"] = head_res.hic15.t2_s;
+    if (car) {
+      // Share of the HIC15 window with the head touching the vehicle: 0 means the peak is not the head impact but
+      // a load through the neck (a joint reaching its hard limit gives a one-step spike).
+      std::size_t in = 0, touch = 0;
+      for (std::size_t i = 0; i < head_t.size(); ++i)
+        if (head_t[i] >= head_res.hic15.t1_s && head_t[i] <= head_res.hic15.t2_s) ++in, touch += head_contact[i];
+      const double share = in > 0 ? static_cast<double>(touch) / static_cast<double>(in) : 0.0;
+      sm["hic15_head_contact_share"] = share;
+      // The neck coordinates at a hard limit at the HIC15 peak (a limit reached within one step is an impulse
+      // that the head acceleration shows as a spike).
+      std::string at_limit;
+      const double t_pk = head_res.peak_g.t_s >= head_res.hic15.t1_s && head_res.peak_g.t_s <= head_res.hic15.t2_s
+                              ? head_res.peak_g.t_s
+                              : 0.5 * (head_res.hic15.t1_s + head_res.hic15.t2_s);
+      const auto it = std::lower_bound(sample_t.begin(), sample_t.end(), t_pk);
+      if (it != sample_t.end()) {
+        const auto si = static_cast<std::size_t>(it - sample_t.begin());
+        for (std::size_t ci = 0; ci < coord_names.size(); ++ci) {
+          const auto [j, k] = coord_index[ci];
+          const auto& jt = body.model.joints[static_cast<std::size_t>(j)];
+          const auto& co = jt.coords[static_cast<std::size_t>(k)];
+          if (co.translation || jt.name.rfind("neck", 0) != 0 || si >= coord_rec[ci]->size()) continue;
+          const double q = (*coord_rec[ci])[si] * units::deg, tol = 0.25 * units::deg;
+          if (q >= co.hi - tol || q <= co.lo + tol)
+            at_limit += fmt::format("{}{} ({:.1f} deg)", at_limit.empty() ? "" : ", ", coord_names[ci], units::to_deg(q));
+        }
+      }
+      const double window = head_res.hic15.t2_s - head_res.hic15.t1_s;
+      if (head_res.hic15.value > 0.0 && (share == 0.0 || window < 1.0e-3)) {
+        hic_warning = fmt::format(
+            "the HIC15 window ({:.2f}-{:.2f} ms, {:.2f} ms long, head on the vehicle in {:.0f} % of it) is an impulsive "
+            "spike of the head acceleration ({:.0f} g), not a head-impact pulse{}",
+            1e3 * head_res.hic15.t1_s, 1e3 * head_res.hic15.t2_s, 1e3 * window, 100.0 * share, head_res.peak_g.value,
+            at_limit.empty() ? "" : "; at its peak the neck is at a hard joint limit: " + at_limit);
+        sm["hic15_warning"] = hic_warning;
+        log.warn("{}", hic_warning);
+      }
+    }
     sm["hic36"] = head_res.hic36.value;
     sm["hic36_t1_s"] = head_res.hic36.t1_s;
     sm["hic36_t2_s"] = head_res.hic36.t2_s;
@@ -841,8 +869,9 @@ bool run_scenario(const Scenario& s, output::RunDirectory& out, const RunOptions
                                          soft_anchor_err * 1e3)
                            : std::string("AM50, rigid bones and lumped soft tissue (no soft muscle volumes)")});
     if (enough_head) {
-      r.facts.push_back({"HIC15", fmt::format("{:.1f} (window {:.1f} – {:.1f} ms)", head_res.hic15.value,
-                                              head_res.hic15.t1_s * 1e3, head_res.hic15.t2_s * 1e3)});
+      r.facts.push_back({"HIC15", fmt::format("{:.1f} (window {:.1f} – {:.1f} ms){}", head_res.hic15.value,
+                                              head_res.hic15.t1_s * 1e3, head_res.hic15.t2_s * 1e3,
+                                              hic_warning.empty() ? "" : "; WARNING: " + hic_warning)});
       r.facts.push_back({"head acceleration peak", fmt::format("{:.1f} g", head_res.peak_g.value)});
       r.facts.push_back({"AIS3+ risk (" + head_res.risk_curve + ")", fmt::format("{:.1f} %", 100 * head_res.risk.ais3plus)});
     }

@@ -536,6 +536,13 @@ class World {
   /// the sub-step, as applied) times the mean of the relative velocities at the sub-step's start and end, times its
   /// length; settled at the start of the next sub-step (the last sub-step's share comes with the next step).
   double spring_damping_work() const { return spring_damping_work_; }
+  /// Work of the engine's own contact forces (rigid-rigid and rigid-ground, normal and friction; soft-rigid
+  /// contacts excluded) on the bodies since the start [J]: per sub-step, each contact's impulse (Bullet: the
+  /// solver's normal and friction impulses; ODE: the contact joint's feedback force times the sub-step) times the
+  /// mean of the sub-step's start and end velocities of the points it acts on (the bookkeeping of every other held
+  /// load, so the kinetic-energy change of a rigid body is the sum of these works). Negative: the contacts take
+  /// energy out (inelastic normal impulses, sliding friction).
+  double contact_work() const { return contact_work_; }
 
  private:
   struct DampingRecord {
@@ -545,6 +552,9 @@ class World {
   };
   double spring_damping_work_ = 0.0;
   std::vector<DampingRecord> spring_damping_prev_;  ///< per spring
+
+ protected:
+  double contact_work_ = 0.0;  ///< accumulated by the backends' do_step (see contact_work())
 
   // ===== Additions (issue 5: soft bodies on Bullet) =====
  public:

@@ -1166,6 +1166,9 @@ class BulletWorld final : public World, private StepHooks {
       for (size_t k = 0; k < nodal_loads[s].size(); ++k)
         if (nodal_loads[s][k] != Vec3::Zero()) loads_s.emplace_back(&soft_[s].psb->m_nodes[k], bt(nodal_loads[s][k]));
     }
+    v_start_.resize(bodies_.size());  // COM velocities at the sub-step's start (contact work below)
+    for (size_t i = 0; i < bodies_.size(); ++i)
+      v_start_[i] = {bodies_[i].rb->getLinearVelocity(), bodies_[i].rb->getAngularVelocity()};
     world_->stepSimulation(h, 0, h);
     for (auto& r : bodies_) {
       r.state_valid = false;
@@ -1197,10 +1200,24 @@ class BulletWorld final : public World, private StepHooks {
         const btManifoldPoint& cp = pm->getContactPoint(p);
         const double pen = -cp.getDistance();
         const double fn = cp.getAppliedImpulse() / h;
+        // Work of the point's impulses (normal, and friction along the solver's directions; on body 0, the
+        // opposite on body 1) with the mean of each body's start and end velocities at its own contact point.
+        const btVector3 J = cp.m_normalWorldOnB * cp.getAppliedImpulse() + cp.m_lateralFrictionDir1 * cp.m_appliedImpulseLateral1 +
+                            cp.m_lateralFrictionDir2 * cp.m_appliedImpulseLateral2;
+        contact_work_ += J.dot(mean_point_velocity(i0, cp.getPositionWorldOnA())) -
+                         J.dot(mean_point_velocity(i1, cp.getPositionWorldOnB()));
         if (pen <= 0 && fn <= 0) continue;
         contacts_.push_back({BodyId{i0}, BodyId{i1}, eig(cp.getPositionWorldOnB()), eig(cp.m_normalWorldOnB), fn, pen});
       }
     }
+  }
+
+  /// Mean of the sub-step's start and end velocities of the point of body i at p (its end COM as the centre).
+  btVector3 mean_point_velocity(int i, const btVector3& p) const {
+    const btRigidBody* rb = bodies_[static_cast<size_t>(i)].rb.get();
+    const btVector3 v = 0.5 * (v_start_[static_cast<size_t>(i)].first + rb->getLinearVelocity());
+    const btVector3 w = 0.5 * (v_start_[static_cast<size_t>(i)].second + rb->getAngularVelocity());
+    return v + w.cross(p - rb->getCenterOfMassPosition());
   }
 
   BodyState do_body_state(BodyId b) const override {
@@ -1280,6 +1297,7 @@ class BulletWorld final : public World, private StepHooks {
   }
 
  private:
+  std::vector<std::pair<btVector3, btVector3>> v_start_;  // per body: COM and angular velocity at the sub-step's start
   // collision algorithms (outlive dispatcher_)
   CompoundPlaneAlgorithm::CreateFunc compound_plane_{false}, plane_compound_{true};
   CompoundCompoundAlgorithm::CreateFunc compound_compound_;

@@ -441,6 +441,11 @@ class OdeWorld final : public World {
     dSpaceCollide(space_, this, &near_callback);
     // feedback storage is stable now (no more push_back)
     for (size_t k = 0; k < contact_joints_.size(); ++k) dJointSetFeedback(contact_joints_[k], &contact_fb_[k]);
+    // COM velocities at the sub-step's start (contact work below)
+    v_start_.resize(bodies_.size());
+    for (size_t i = 0; i < bodies_.size(); ++i)
+      if (bodies_[i].body)
+        v_start_[i] = {v3(dBodyGetLinearVel(bodies_[i].body)), v3(dBodyGetAngularVel(bodies_[i].body))};
     if (settings().ode_stepper == OdeStepper::world_step) {
       if (!dWorldStep(world_, h)) throw NumericalError("ode: dWorldStep ran out of memory");
     } else {
@@ -449,6 +454,18 @@ class OdeWorld final : public World {
     }
     for (size_t k = 0; k < contacts_.size(); ++k)
       contacts_[k].normal_force = std::max(0.0, v3(contact_fb_[k].f1).dot(contacts_[k].normal));
+    // Work of the contact forces: feedback force and torque (about the COM) on each body times the mean of its
+    // start and end COM velocities, times h.
+    const auto mean_work = [&](BodyId b, const dReal* f, const dReal* t) {
+      if (!b.valid() || !bodies_[b.value].body) return 0.0;
+      const dBodyID body = bodies_[b.value].body;
+      const Vec3 v = 0.5 * (v_start_[b.value].first + v3(dBodyGetLinearVel(body)));
+      const Vec3 w = 0.5 * (v_start_[b.value].second + v3(dBodyGetAngularVel(body)));
+      return v3(f).dot(v) + v3(t).dot(w);
+    };
+    for (size_t k = 0; k < contacts_.size(); ++k)
+      contact_work_ += h * (mean_work(contacts_[k].body1, contact_fb_[k].f1, contact_fb_[k].t1) +
+                            mean_work(contacts_[k].body2, contact_fb_[k].f2, contact_fb_[k].t2));
     dJointGroupEmpty(contact_group_);
   }
 
@@ -510,6 +527,7 @@ class OdeWorld final : public World {
   std::set<std::pair<int, int>> excluded_;
   std::vector<dContact> contact_buffer_;
   std::vector<dJointFeedback> contact_fb_;
+  std::vector<std::pair<Vec3, Vec3>> v_start_;  ///< per body: COM velocity and angular velocity at the sub-step's start
   std::vector<dJointID> contact_joints_;
 };
 

@@ -187,6 +187,8 @@ TEST(ImpactRun, Fcr40PassiveIsPlausibleAndAgreesOnBothEngines) {
     // rigid contacts and the joints' constraint work were counted).
     EXPECT_LT(s["energy_error_max"].get<double>(), 0.05) << s["backend"];
     EXPECT_NEAR(s["first_contact_time_s"].get<double>(), 0.005, 2e-4);
+    EXPECT_FALSE(s.contains("hic15_warning")) << s["hic15_warning"];  // a head-impact pulse (window ~14 ms)
+    EXPECT_GT(s["hic15_head_contact_share"].get<double>(), 0.5);
   }
   const double hb = b.summary["head_impact_time_s"], ho = o.summary["head_impact_time_s"];
   EXPECT_LT(std::abs(hb - ho) / hb, 0.05) << "HIT bullet " << hb << " s, ode " << ho << " s";
@@ -237,6 +239,22 @@ TEST(ImpactRun, PaperCaseWithSoftLegMusclesRunsToTheEnd) {
   EXPECT_LT(s["energy_error_max"].get<double>(), 0.05);
   RecordProperty("hic15", std::to_string(s["hic15"].get<double>()));
   RecordProperty("wall_time_s", std::to_string(s["wall_time_s"].get<double>()));
+  fs::remove_all(r.dir);
+}
+
+// A HIC15 that is not a head-impact pulse is flagged: the SUV at 50 km/h (rigid body, bullet) throws the head
+// sideways until the neck's lateral bending reaches its hard limit (22.5 deg per joint, joints.yaml) within one
+// step, and the constraint impulse is a 0.5 ms, ~1000 g spike of the head acceleration that sets the HIC15 window
+// (measured: HIC15 4502 over 70.6-71.1 ms while the head lies on the bonnet since 63.6 ms).
+TEST(ImpactRun, AHic15FromAnImpulsiveSpikeIsFlaggedWithTheJointAtItsLimit) {
+  const auto r = run("tb024/suv-50kmh.yaml", {"output.sample_rate_hz=10000"}, "suv50_spike");
+  ASSERT_TRUE(r.ok) << r.summary.dump(2);
+  const auto& s = r.summary;
+  ASSERT_TRUE(s.contains("hic15_warning")) << s.dump(2);
+  const std::string w = s["hic15_warning"];
+  EXPECT_THAT(w, HasSubstr("is an impulsive spike of the head acceleration"));
+  EXPECT_THAT(w, HasSubstr("at its peak the neck is at a hard joint limit: neck_lower_lateral (22.5 deg)"));
+  EXPECT_LT(s["hic15_t2_s"].get<double>() - s["hic15_t1_s"].get<double>(), 1e-3);
   fs::remove_all(r.dir);
 }
 
