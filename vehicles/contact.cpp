@@ -63,13 +63,12 @@ bool zone_vertex_cone(const Profile& p, const Zone& z, int k, Vec2& na, Vec2& nb
   return true;
 }
 
-// Behind the surface the slabs of two edges that meet at a convex vertex overlap. A point there belongs to the
-// edge whose line is nearer (docs/vehicles.md, "Feature ownership"): with n_k, n_o the outward normals of edge k
-// and of its neighbour o and V the shared vertex, p belongs to k iff (n_k - n_o) . (p - V) >= 0. In front of the
-// surface the condition holds throughout edge k's slab, so it only cuts the overlap.
 const Vec2 kUnderside(0.0, -1.0);  // outward normal of the floor closing edge
 
-// The edges of zone z: index k from first_edge(z) to z.last_segment (k = -1 is the underside).
+// The edges of zone z: index k from first_edge(z) to z.last_segment (k = -1 is the underside). Each edge owns the
+// part of its slab behind the surface that is nearer its line than its neighbour's at a convex vertex
+// (detail::Ownership; docs/vehicles.md, "Feature ownership"): in front of the surface the condition holds
+// throughout the slab, so it only cuts the overlap.
 int first_edge(const Zone& z) { return z.first_segment == 0 ? -1 : z.first_segment; }
 Edge zone_edge(const Profile& prof, const Zone& z, int k) {
   Edge e;
@@ -95,9 +94,10 @@ Edge zone_edge(const Profile& prof, const Zone& z, int k) {
   return e;
 }
 
-// The zone's edges and the x-z box of its profile points (the broad phase grows it by thickness + radius).
+// The zone's edges, the x-z box of its profile points (the broad phase grows it by thickness + radius) and height.
 ZoneGeometry zone_geometry(const Profile& prof, const Zone& z) {
   ZoneGeometry g;
+  g.height = prof.arc_at(z.last_segment + 1) - prof.arc_at(z.first_segment);
   for (int k = first_edge(z); k <= z.last_segment; ++k) g.edges.push_back(zone_edge(prof, z, k));
   g.x0 = g.z0 = std::numeric_limits<double>::infinity();
   g.x1 = g.z1 = -g.x0;
@@ -485,9 +485,8 @@ VehicleContact::VehicleContact(VehicleModel model, std::vector<ContactTarget> ta
   }
   pairs_.assign(model_.zones.size() * targets_.size(), Pair{});
   zones_.assign(model_.zones.size(), ZoneReport{});
+  target_prev_.assign(targets_.size(), {});
   for (const auto& z : model_.zones) geom_.push_back(zone_geometry(model_.profile, z));
-  for (const auto& z : model_.zones)
-    zone_height_.push_back(model_.profile.arc_at(z.last_segment + 1) - model_.profile.arc_at(z.first_segment));
   for (std::size_t i = 0; i < soft_.size(); ++i) {
     const auto& st = soft_[i];
     const std::string obj = fmt::format("vehicle '{}' soft contact target '{}'", model_.name, st.name.empty() ? std::to_string(i) : st.name);
@@ -501,23 +500,55 @@ VehicleContact::VehicleContact(VehicleModel model, std::vector<ContactTarget> ta
               st.node_mass[static_cast<std::size_t>(k)], "kg");
     check(!st.surface.empty(), "{}: no surface triangles", obj);
     SoftState ss;
-    ss.local.assign(static_cast<std::size_t>(n), -1);
+    std::vector<char> on_surface(static_cast<std::size_t>(n), 0);
     for (const auto& tri : st.surface)
       for (int v : tri) {
         check(v >= 0 && v < n, "{}: surface triangle node {} is not a node of the body (0..{})", obj, v, n - 1);
-        ss.local[static_cast<std::size_t>(v)] = 0;
+        on_surface[static_cast<std::size_t>(v)] = 1;
       }
     for (int k = 0; k < n; ++k)
-      if (ss.local[static_cast<std::size_t>(k)] == 0) {
-        ss.local[static_cast<std::size_t>(k)] = static_cast<int>(ss.nodes.size());
-        ss.nodes.push_back(k);
-      }
+      if (on_surface[static_cast<std::size_t>(k)]) ss.nodes.push_back(k);
     ss.pairs.assign(model_.zones.size() * ss.nodes.size(), Pair{});
     soft_state_.push_back(std::move(ss));
   }
 }
 
+double VehicleContact::limit_depth(double delta, double limit) {
+  if (delta <= limit) return delta;
+  ++depth_limit_.count;
+  depth_limit_.max_cut = std::max(depth_limit_.max_cut, delta - limit);
+  return limit;
+}
+
 namespace {
+/// Reduced mass of two bodies [kg]; the finite one when the other is infinite (kinematic).
+double reduced_mass(double a, double b) {
+  return std::isfinite(a) && std::isfinite(b) ? a * b / (a + b) : std::min(a, b);
+}
+
+/// Regularised Coulomb friction on the target [N]: mu F_n against the sliding part of v_rel (normal n), linear below
+/// v_eps [m/s], capped so that it cannot reverse the sliding of the effective mass m_eff [kg] within the step h [s]
+/// (explicit-integration guard, |F_t| <= m_eff |v_t| / (2 h)).
+engine::Vec3 friction_force(double mu, double fn, const engine::Vec3& v_rel, const engine::Vec3& n, double m_eff,
+                            double v_eps, double h) {
+  const engine::Vec3 v_slide = v_rel - n.dot(v_rel) * n;
+  const double vs = v_slide.norm();
+  if (!(mu > 0.0 && vs > 1e-12 && fn > 0.0)) return engine::Vec3::Zero();
+  double ft = mu * fn * std::min(1.0, vs / v_eps);
+  if (std::isfinite(m_eff) && h > 0.0) ft = std::min(ft, 0.5 * m_eff * vs / h);
+  return -ft * v_slide / vs;
+}
+
+/// Time of a first contact at t [s], interpolated back within the step h from the depth and the closing rate.
+double first_contact_time(double t, double h, double delta, double rate) {
+  return std::max(0.0, t - (rate > 1e-12 ? std::min(h, delta / rate) : 0.0));
+}
+
+/// Keeps the earlier of two first contacts in `slot`.
+void keep_earlier(FirstContact& slot, const FirstContact& fc) {
+  if (!slot.occurred || fc.time < slot.time) slot = fc;
+}
+
 /// Largest contact width [m] a node of mass m may carry with law `law` at step h: rho = (k_max h^2 + 2 c h) w / m
 /// <= 1, half the explicit limit of 2 (a mass- and step-scaled penalty as in LS-DYNA's SOFT = 1 contact, LS-DYNA
 /// Keyword User's Manual, *CONTACT, optional card A). It matters for the light tendon-end nodes (0.05 g) against
@@ -596,7 +627,6 @@ void VehicleContact::compute(double t, double h, const engine::Pose& X_WV, const
     // jump is a shape reaching a zone's solid from its side. Before the features had owners the AM50 pelvis box
     // went 0.196 m deep into the SUV's bonnet leading edge in one step at 50 km/h (spoiler at 217 kN); the limit
     // makes such a force build up over the following steps instead.
-    if (target_prev_.size() != targets_.size()) target_prev_.assign(targets_.size(), {});
     double travel = std::numeric_limits<double>::infinity();
     if (target_prev_[i].valid) {
       const engine::Pose& P0 = target_prev_[i].X_VS;
@@ -632,41 +662,23 @@ void VehicleContact::compute(double t, double h, const engine::Pose& X_WV, const
       const engine::Vec3 v_v = vehicle.point_velocity(c.point_W);
       const engine::Vec3 v_rel = v_t - v_v;
       c.rate = -c.normal_W.dot(v_rel);
-      const double limit = prev_depth + 2.0 * travel + 5.0e-4;
-      if (c.penetration > limit) {
-        ++depth_limit_.count;
-        depth_limit_.max_cut = std::max(depth_limit_.max_cut, c.penetration - limit);
-        c.penetration = limit;
-      }
+      c.penetration = limit_depth(c.penetration, prev_depth + 2.0 * travel + 5.0e-4);
       c.q_elastic = elastic_q(law, pr.state, c.penetration);
       const double q = std::max(0.0, c.q_elastic + law.damping * c.rate);
       c.q_damping = q - c.q_elastic;
       c.normal_force = c.width * q;
-      // Friction: regularised Coulomb, capped for explicit stability.
-      engine::Vec3 f_t = engine::Vec3::Zero();
-      const engine::Vec3 v_slide = v_rel - c.normal_W.dot(v_rel) * c.normal_W;
-      const double vs = v_slide.norm();
-      if (law.friction > 0.0 && vs > 1e-12 && c.normal_force > 0.0) {
-        const double m_eff = std::isfinite(vehicle.mass) && std::isfinite(kin.mass)
-                                 ? kin.mass * vehicle.mass / (kin.mass + vehicle.mass)
-                                 : std::min(kin.mass, vehicle.mass);
-        double ft = law.friction * c.normal_force * std::min(1.0, vs / model_.friction_velocity);
-        if (std::isfinite(m_eff) && h > 0.0) ft = std::min(ft, 0.5 * m_eff * vs / h);
-        f_t = -ft * v_slide / vs;
-      }
+      const engine::Vec3 f_t = friction_force(law.friction, c.normal_force, v_rel, c.normal_W,
+                                              reduced_mass(kin.mass, vehicle.mass), model_.friction_velocity, h);
       c.force_W = c.normal_force * c.normal_W + f_t;
       applied_.push_back({tg.body, c.force_W, f_t, c.point_W, kin.pose.inverse().transform(c.point_W),
                           vehicle.pose.inverse().transform(c.point_W), v_t, v_v, h});
       energy_.damping += c.width * c.q_damping * c.rate * h;
-      const double f_el = c.width * c.q_elastic;
-      energy_.law_work += 0.5 * (pr.force + f_el) * (c.penetration - pr.delta);
 
       // First contacts.
       if (!pr.touched) {
         FirstContact fc;
         fc.occurred = true;
-        const double back = c.rate > 1e-12 ? std::min(h, c.penetration / c.rate) : 0.0;
-        fc.time = std::max(0.0, t - back);
+        fc.time = first_contact_time(t, h, c.penetration, c.rate);
         fc.zone = z;
         fc.target = static_cast<int>(i);
         fc.body = tg.body;
@@ -675,19 +687,13 @@ void VehicleContact::compute(double t, double h, const engine::Pose& X_WV, const
         fc.wad = model_.profile.wad(Vec2(c.surface_V.x(), c.surface_V.z()));
         fc.relative_velocity_W = v_rel;
         fc.normal_speed = c.rate;
-        ZoneReport& zr = zones_[zi];
-        if (!zr.first.occurred || fc.time < zr.first.time) zr.first = fc;
+        keep_earlier(zones_[zi].first, fc);
         const auto b = static_cast<std::size_t>(tg.body.value);
         if (body_first_.size() <= b) body_first_.resize(b + 1);
-        if (!body_first_[b].occurred || fc.time < body_first_[b].time) body_first_[b] = fc;
+        keep_earlier(body_first_[b], fc);
         pr.touched = true;
       }
-      commit(law, pr.state, c.penetration);
-      pr.active = true;
-      pr.delta = c.penetration;
-      pr.force = f_el;
-      pr.width = c.width;
-      stored += c.width * recoverable_energy(law, pr.state, c.penetration);
+      stored += pr.hold(law, c.penetration, c.width * c.q_elastic, c.width, energy_);
 
       ZoneReport& zr = zones_[zi];
       zr.force_W += c.force_W;
@@ -751,44 +757,29 @@ void VehicleContact::compute_soft(double t, double h, const engine::Pose& X_WV, 
         const engine::Vec3& pW = k.x[static_cast<std::size_t>(node)];
         // The node's share of the zone law: its area projected on the zone normal over the zone's height, capped
         // so that the node's own contact stays explicitly stable (node_width_cap).
-        const double w = std::min(std::max(0.0, -area[static_cast<std::size_t>(node)].dot(nW)) / zone_height_[zi],
+        const double w = std::min(std::max(0.0, -area[static_cast<std::size_t>(node)].dot(nW)) / geom_[zi].height,
                                   node_width_cap(law, st.node_mass[static_cast<std::size_t>(node)], h));
         const engine::Vec3 v_t = k.v[static_cast<std::size_t>(node)];
         const engine::Vec3 v_v = vehicle.point_velocity(pW);
         const engine::Vec3 v_rel = v_t - v_v;
         const double rate = -nW.dot(v_rel);
-        double delta = pen->delta;
-        const double limit = prev_depth + 2.0 * travel + 5.0e-4;
-        if (delta > limit) {
-          ++depth_limit_.count;
-          depth_limit_.max_cut = std::max(depth_limit_.max_cut, delta - limit);
-          delta = limit;
-        }
+        const double delta = limit_depth(pen->delta, prev_depth + 2.0 * travel + 5.0e-4);
         const double q_e = elastic_q(law, pr.state, delta);
         const double q = std::max(0.0, q_e + law.damping * rate);
         const double fn = w * q;
-        engine::Vec3 f_t = engine::Vec3::Zero();
-        const engine::Vec3 v_slide = v_rel - nW.dot(v_rel) * nW;
-        const double vs = v_slide.norm();
-        if (law.friction > 0.0 && vs > 1e-12 && fn > 0.0) {
-          const double m_node = st.node_mass[static_cast<std::size_t>(node)];
-          const double m_eff = std::isfinite(vehicle.mass) ? m_node * vehicle.mass / (m_node + vehicle.mass) : m_node;
-          double ft = law.friction * fn * std::min(1.0, vs / model_.friction_velocity);
-          if (h > 0.0) ft = std::min(ft, 0.5 * m_eff * vs / h);
-          f_t = -ft * v_slide / vs;
-        }
+        const engine::Vec3 f_t =
+            friction_force(law.friction, fn, v_rel, nW, reduced_mass(st.node_mass[static_cast<std::size_t>(node)], vehicle.mass),
+                           model_.friction_velocity, h);
         const engine::Vec3 F = fn * nW + f_t;
         if (fn > 0.0) {
           node_forces_.push_back({static_cast<int>(s), node, F, pW});
           node_applied_.push_back({static_cast<int>(s), node, F, f_t, v_t, v_v, X_BV.transform(pW), h});
         }
         energy_.damping += w * (q - q_e) * rate * h;
-        const double f_el = w * q_e;
-        energy_.law_work += 0.5 * (pr.force + f_el) * (delta - pr.delta);
         if (!pr.touched) {
           FirstContact fc;
           fc.occurred = true;
-          fc.time = std::max(0.0, t - (rate > 1e-12 ? std::min(h, delta / rate) : 0.0));
+          fc.time = first_contact_time(t, h, delta, rate);
           fc.zone = static_cast<int>(zi);
           fc.soft = static_cast<int>(s);
           fc.point_V = pen->surface;
@@ -796,17 +787,11 @@ void VehicleContact::compute_soft(double t, double h, const engine::Pose& X_WV, 
           fc.wad = model_.profile.wad(Vec2(pen->surface.x(), pen->surface.z()));
           fc.relative_velocity_W = v_rel;
           fc.normal_speed = rate;
-          ZoneReport& zr = zones_[zi];
-          if (!zr.first.occurred || fc.time < zr.first.time) zr.first = fc;
-          if (!ss.first.occurred || fc.time < ss.first.time) ss.first = fc;
+          keep_earlier(zones_[zi].first, fc);
+          keep_earlier(ss.first, fc);
           pr.touched = true;
         }
-        commit(law, pr.state, delta);
-        pr.active = true;
-        pr.delta = delta;
-        pr.force = f_el;
-        pr.width = w;
-        stored += w * recoverable_energy(law, pr.state, delta);
+        stored += pr.hold(law, delta, w * q_e, w, energy_);
         ZoneReport& zr = zones_[zi];
         zr.force_W += F;
         zr.normal_force += fn;
@@ -864,7 +849,7 @@ std::vector<ContactStability> VehicleContact::stability(double h, const BodyQuer
     }
     for (std::size_t zi = 0; zi < model_.zones.size(); ++zi) {
       const ContactLaw& law = model_.law_of(static_cast<int>(zi));
-      const double w = std::min(a_w / zone_height_[zi], node_width_cap(law, m, h));
+      const double w = std::min(a_w / geom_[zi].height, node_width_cap(law, m, h));
       ContactStability s;
       s.zone = static_cast<int>(zi);
       s.soft = static_cast<int>(si);

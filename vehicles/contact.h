@@ -74,10 +74,12 @@ struct Edge {
     return true;
   }
 };
-/// A zone's edges and the x-z box of its profile points [m].
+/// A zone's edges, the x-z box of its profile points [m] and its height H along the profile (the arc length of its
+/// segments) [m].
 struct ZoneGeometry {
   std::vector<Edge> edges;
   double x0 = 0.0, x1 = 0.0, z0 = 0.0, z1 = 0.0;
+  double height = 0.0;
 };
 }  // namespace detail
 
@@ -259,6 +261,17 @@ class VehicleContact {
     double delta = 0.0;    ///< last penetration
     double force = 0.0;    ///< last elastic normal force w q_e [N]
     double width = 0.0;
+    /// The contact holds at depth d with elastic normal force f_el [N] over width w [m]: the law work of the change,
+    /// the law's history, the state for the next call. Returns the recoverable energy [J].
+    double hold(const ContactLaw& law, double d, double f_el, double w, ContactEnergy& e) {
+      e.law_work += 0.5 * (force + f_el) * (d - delta);
+      commit(law, state, d);
+      active = true;
+      delta = d;
+      force = f_el;
+      width = w;
+      return w * recoverable_energy(law, state, d);
+    }
     /// The contact ended: its elastic force falls to zero over the released depth (law work); the pair resets.
     void release(ContactEnergy& e) {
       if (active) e.law_work += 0.5 * force * (0.0 - delta);
@@ -267,6 +280,8 @@ class VehicleContact {
       force = 0.0;
     }
   };
+  /// The depth-continuity limit: min(delta, limit) [m], counting a cut.
+  double limit_depth(double delta, double limit);
   std::size_t pair(int zone, int target) const {
     return static_cast<std::size_t>(zone) * targets_.size() + static_cast<std::size_t>(target);
   }
@@ -302,14 +317,12 @@ class VehicleContact {
   std::vector<SoftContactTarget> soft_;
   struct SoftState {
     std::vector<int> nodes;          ///< surface nodes (unique, ascending)
-    std::vector<int> local;          ///< node -> index into `nodes`, -1 inside
     std::vector<Pair> pairs;         ///< zone-major: zone * nodes.size() + local
     std::vector<Vec3> prev_V;        ///< surface node positions in V at the previous call
     bool prev_valid = false;
     FirstContact first;
   };
   std::vector<SoftState> soft_state_;
-  std::vector<double> zone_height_;  ///< H: profile arc length of each zone [m]
   std::vector<detail::ZoneGeometry> geom_;  ///< per zone
   std::vector<NodeForce> node_forces_;
   struct NodeApplied {  ///< a node load of the last compute(), for the work at the next one
