@@ -1,5 +1,6 @@
 # Tests of ped::soft_muscles (bodies/soft): unit tests one per source file on tiny inline models
-# (test_models.h), validation tests on the published Rajagopal 2016 model and the AM50 leg-muscle data.
+# (test_models.h), validation tests on the published Rajagopal 2016 model and the AM50 leg-muscle data, regression
+# tests pinning the code's own documented outputs.
 ped_add_test(NAME bodies_soft_osim_test SOURCES osim_test.cpp LIBS ped::soft_muscles LABELS unit)
 ped_add_test(NAME bodies_soft_am50_map_test SOURCES am50_map_test.cpp LIBS ped::soft_muscles LABELS unit)
 ped_add_test(NAME bodies_soft_centerline_test SOURCES centerline_test.cpp LIBS ped::soft_muscles LABELS unit)
@@ -12,5 +13,7 @@ ped_add_test(NAME bodies_soft_stability_test SOURCES stability_test.cpp LIBS ped
 ped_add_test(NAME bodies_soft_osim_rajagopal_test SOURCES osim_rajagopal_test.cpp LIBS ped::soft_muscles
              LABELS validation)
 ped_add_test(NAME bodies_soft_muscle_set_test SOURCES muscle_set_test.cpp LIBS ped::soft_muscles LABELS validation)
+ped_add_test(NAME bodies_soft_muscle_set_regression_test SOURCES muscle_set_regression_test.cpp LIBS ped::soft_muscles
+             LABELS regression)
 ped_add_test(NAME bodies_soft_body_muscles_test SOURCES body_muscles_test.cpp LIBS ped::soft_muscles ped::engine
              LABELS validation)

@@ -9,7 +9,9 @@
 //  * zones in order tendon - transition - belly - transition - tendon (short tendinous ends merged);
 //  * explicit stability: with the belly material (mu 7.5 kPa, nu 0.49) on all tetrahedra, every muscle is stable
 //    at dt = 1e-4 s (element-eigenvalue bound, safety 0.9);
-//  * node budget at the default resolution (<= 4200 nodes for both legs) and the mass bookkeeping.
+//  * node budget at the default resolution (<= 4200 nodes for both legs) and the mass bookkeeping (sums; each
+//    segment's soft mass below its de Leva 1996 segment mass). The measured masses themselves (docs/soft-muscles.md,
+//    "Mass bookkeeping") are the code's own output: they are pinned in muscle_set_regression_test.cpp.
 #include "bodies/soft/muscle_set.h"
 
 #include <gmock/gmock.h>
@@ -176,15 +178,13 @@ TEST(LegMuscles, SingleMaterialSoftBodiesAreExplicitlyStableAtTheBudgetStep) {
 TEST(LegMuscles, MassBookkeepingPerLegAndSegment) {
   const auto set = build(12, 3);
   const MassReport r = mass_report(set.volumes);
-  // Symmetric legs; soft mass per leg = the bellies (scaled PCSA * l_opt of the ten muscles: 3438 cm^3, 3.64 kg)
-  // plus the tendon and transition carriers (about 1 kg).
+  // Symmetric legs; soft mass per leg = the bellies (rho 1060 kg/m^3 x PCSA x l_opt) plus the tendon and transition
+  // carriers.
   EXPECT_NEAR(r.right, r.left, 1e-3 * r.right);
   double belly = 0.0;
   for (const auto& v : set.volumes)
     if (v.side == 'r') belly += 1060.0 * v.hill.pcsa * v.hill.l_opt;
-  EXPECT_NEAR(belly, 3.64, 0.01);
   EXPECT_GT(r.right, belly);
-  EXPECT_LT(r.right, 5.0);
   EXPECT_NEAR(r.total, r.right + r.left, 1e-9);
   double sum = 0.0;
   for (const auto& [f, m] : r.by_frame) sum += m;

@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "engine/core/error.h"
+#include "tests/test_tmpdir.h"
 
 using ::testing::HasSubstr;
 namespace csv = ped::csv;
@@ -54,9 +55,8 @@ TEST(Csv, WrongCellCountAndMissingColumn) {
 }
 
 TEST(Csv, WriteThenReadRoundTrips) {
-  const auto dir = std::filesystem::temp_directory_path() / "ped_csv_test";
-  std::filesystem::create_directories(dir);
-  const std::string p = (dir / "x.csv").string();
+  const ped::test::TempDir dir;
+  const std::string p = dir / "x.csv";
   csv::write(p, {"t_s", "f_N"}, {{0.0, 0.1, 0.2}, {1.0, -2.5, 1e-12}});
   const auto t = csv::read(p);
   EXPECT_EQ(t.rows(), 3u);
@@ -64,11 +64,10 @@ TEST(Csv, WriteThenReadRoundTrips) {
   EXPECT_FALSE(std::filesystem::exists(p + ".part"));
 
   {
-    csv::Writer w((dir / "y.csv").string(), {"a", "b"}, 1);
+    csv::Writer w(dir / "y.csv", {"a", "b"}, 1);
     w.row({1, 2});
     EXPECT_THROW(w.row({1}), ped::InputError);
     // Rows are on disk before close: a killed run keeps them.
-    EXPECT_EQ(csv::read((dir / "y.csv").string()).rows(), 1u);
+    EXPECT_EQ(csv::read(dir / "y.csv").rows(), 1u);
   }
-  std::filesystem::remove_all(dir);
 }

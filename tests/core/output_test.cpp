@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "engine/core/error.h"
+#include "tests/test_tmpdir.h"
 
 using ::testing::HasSubstr;
 namespace fs = std::filesystem;
@@ -18,12 +19,11 @@ nlohmann::json read_json(const std::string& p) {
   std::ifstream in(p);
   return nlohmann::json::parse(in);
 }
-std::string tmpdir(const char* name) { return (fs::temp_directory_path() / name).string(); }
 }  // namespace
 
 TEST(RunDirectory, ProvisionalSummarySaysErrorTerminationUntilFinished) {
-  const auto d = tmpdir("ped_out_a");
-  fs::remove_all(d);
+  const ped::test::TempDir tmp;
+  const std::string d = tmp / "run";
   ped::output::RunDirectory run(d, "injury");
   auto j = read_json(run.path("summary.json"));
   EXPECT_EQ(j["status"], "error termination");
@@ -36,12 +36,11 @@ TEST(RunDirectory, ProvisionalSummarySaysErrorTerminationUntilFinished) {
   EXPECT_FALSE(j.contains("reason"));
   EXPECT_DOUBLE_EQ(j["hic15"].get<double>(), 123.4);
   EXPECT_TRUE(fs::exists(run.path("run.log")));
-  fs::remove_all(d);
 }
 
 TEST(RunDirectory, ErrorAndExceptionPathsKeepWhatWasWritten) {
-  const auto d = tmpdir("ped_out_b");
-  fs::remove_all(d);
+  const ped::test::TempDir tmp;
+  const std::string d = tmp / "run";
   {
     ped::output::RunDirectory run(d, "run");
     run.finish_error("solver diverged at t = 0.12 s");
@@ -63,12 +62,11 @@ TEST(RunDirectory, ErrorAndExceptionPathsKeepWhatWasWritten) {
   EXPECT_EQ(j["status"], "error termination");
   EXPECT_THAT(j["reason"].get<std::string>(), HasSubstr("aborted"));
   EXPECT_EQ(j["steps"], 10);
-  fs::remove_all(d);
 }
 
 TEST(RunDirectory, UncreatableDirectoryIsAnInputError) {
-  const auto f = tmpdir("ped_out_file");
+  const ped::test::TempDir tmp;
+  const std::string f = tmp / "a_file";
   { std::ofstream(f) << "x"; }
   EXPECT_THROW(ped::output::RunDirectory(f + "/sub", "run"), ped::InputError);
-  fs::remove(f);
 }

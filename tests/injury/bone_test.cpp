@@ -16,6 +16,7 @@
 
 #include "engine/core/config.h"
 #include "engine/core/error.h"
+#include "tests/test_tmpdir.h"
 
 namespace ped::injury {
 namespace {
@@ -215,7 +216,8 @@ TEST(BoneData, DefaultFilesLoad) {
 }
 
 TEST(BoneData, ReportsBadFilesWithTheirLocation) {
-  const std::string path = ::testing::TempDir() + "/bad_bone.yaml";
+  const ped::test::TempDir tmp;
+  const std::string path = tmp / "bad_bone.yaml";
   {
     std::ofstream out(path);
     out << "materials:\n"

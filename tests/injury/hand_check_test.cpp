@@ -11,23 +11,16 @@
 #include "tests/injury/cli_util.h"
 #include "engine/core/config.h"
 #include "injury/job.h"
+#include "tests/test_tmpdir.h"
 
 namespace ped::injury {
 namespace {
-
-namespace fs = std::filesystem;
 
 using test::run_cli;
 
 nlohmann::json read_json(const std::string& path) {
   std::ifstream in(path);
   return nlohmann::json::parse(in);
-}
-
-std::string out_dir(const std::string& name) {
-  const std::string d = ::testing::TempDir() + "/injury_hand_" + name;
-  fs::remove_all(d);
-  return d;
 }
 
 // tests/injury/data/lsdyna_style_head.csv: an LS-PrePost-style curve export (';' separated, '#' comment lines,
@@ -44,7 +37,8 @@ std::string out_dir(const std::string& name) {
 //   Peak resultant 80 g; 3 ms clip 80 g (the plateau lasts 20 ms).
 // Tolerance: the 7-digit values represent 80 g to 1e-7 relative, so HIC to 2.5e-7; we allow 1e-6 relative.
 TEST(HandCheck, LsDynaStyleCsvGivesTheHandCalculatedHic15) {
-  const std::string out = out_dir("lsdyna");
+  const ped::test::TempDir tmp;
+  const std::string out = tmp / "out";
   const std::string csv = std::string(PED_TEST_DATA_DIR) + "/lsdyna_style_head.csv";
   ASSERT_EQ(run_cli({"injury", csv, "--time", "Time", "--time-units", "ms", "--head",
                      "X-acceleration,Y-acceleration,Z-acceleration", "--units", "mmpms2", "--cfc", "none", "-o", out}),
@@ -71,9 +65,10 @@ TEST(HandCheck, LsDynaStyleCsvGivesTheHandCalculatedHic15) {
 TEST(HandCheck, BundledSampleMatchesTheIndependentComputation) {
   const std::string samples = std::string(PED_SOURCE_DIR) + "/data/samples";
   auto doc = config::Document::load(samples + "/head_impact_sample.expected.yaml");
+  const ped::test::TempDir tmp;
   for (const std::string label : {"cfc1000", "none"}) {
     auto e = doc.root()[label];
-    const std::string out = out_dir("sample_" + label);
+    const std::string out = tmp / ("out_" + label);
     std::vector<std::string> args{"injury", samples + "/head_impact_sample.csv", "--time", "t_s", "--head",
                                   "ax_mps2,ay_mps2,az_mps2", "-o", out};
     if (label == "none") args.insert(args.end(), {"--cfc", "none"});

@@ -8,6 +8,7 @@
 
 #include "engine/core/error.h"
 #include "tests/injury/isomme_writer.h"
+#include "tests/test_tmpdir.h"
 
 namespace ped::injury {
 namespace {
@@ -16,15 +17,10 @@ using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
 namespace fs = std::filesystem;
 
-std::string root(const std::string& name) {
-  const std::string r = ::testing::TempDir() + "/isomme_" + name;
-  fs::remove_all(r);
-  return r;
-}
-
 TEST(IsoMme, ReadsChannelsHeadersAndTime) {
+  const ped::test::TempDir tmp;
   const std::string dir = testing::write_isomme(
-      root("read"), "T001",
+      tmp / "read", "T001",
       {{"10HEAD0000PAACXA", "Head X", "m/s**2", 1e-4, -0.002, {0.0, 1.5, -2.25, 3e3}},
        {"10HEAD0000PAACYA", "Head Y", "g", 1e-4, -0.002, {1, 2, 3, 4}}});
   const MmeTest t = read_isomme(dir);
@@ -51,7 +47,8 @@ TEST(IsoMme, ReadsChannelsHeadersAndTime) {
 }
 
 TEST(IsoMme, UnknownChannelListsTheChannels) {
-  const std::string dir = testing::write_isomme(root("unknown"), "T002", {{"10HEAD0000PAACXA", "Head X", "g", 1e-4, 0, {1, 2}}});
+  const ped::test::TempDir tmp;
+  const std::string dir = testing::write_isomme(tmp / "unknown", "T002", {{"10HEAD0000PAACXA", "Head X", "g", 1e-4, 0, {1, 2}}});
   const MmeTest t = read_isomme(dir);
   EXPECT_THAT([&] { t.channel("10HEAD0000PAACZA"); },
               ThrowsMessage<InputError>(HasSubstr(
@@ -59,7 +56,8 @@ TEST(IsoMme, UnknownChannelListsTheChannels) {
 }
 
 TEST(IsoMme, ReportsBrokenFolders) {
-  const std::string r = root("broken");
+  const ped::test::TempDir tmp;
+  const std::string r = tmp / "broken";
   fs::create_directories(r + "/empty");
   EXPECT_THAT([&] { read_isomme(r + "/empty"); },
               ThrowsMessage<InputError>(HasSubstr("the folder holds no .mme file, so it is not an ISO-MME test")));

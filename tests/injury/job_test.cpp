@@ -17,6 +17,7 @@
 #include "engine/core/units.h"
 #include "tests/injury/isomme_writer.h"
 #include "tests/injury/pulses.h"
+#include "tests/test_tmpdir.h"
 
 namespace ped::injury {
 namespace {
@@ -24,13 +25,6 @@ namespace {
 using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
 namespace fs = std::filesystem;
-
-std::string tmp(const std::string& name) {
-  const std::string d = ::testing::TempDir() + "/injury_job_" + name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
 
 std::string write(const std::string& path, const std::string& text) {
   std::ofstream(path) << text;
@@ -62,7 +56,8 @@ InjuryJob job_for(const std::string& input, const std::string& out) {
 }
 
 TEST(InjuryJob, WritesResultsFilteredChannelsAndSummary) {
-  const std::string d = tmp("ok");
+  const ped::test::TempDir tmp;
+  const std::string d = tmp.str();
   const InjuryRun run = run_injury(job_for(pulse_csv(d), d + "/out"));
   const auto j = read_json(d + "/out/injury.json");
   for (const char* k : {"hic15", "hic15_t1_s", "hic15_t2_s", "hic36", "hic36_t1_s", "hic36_t2_s", "head_acc_peak_g",
@@ -94,13 +89,15 @@ TEST(InjuryJob, WritesResultsFilteredChannelsAndSummary) {
 }
 
 TEST(InjuryJob, UnitsFromSuffixesAndOptions) {
-  const std::string d = tmp("units");
+  const ped::test::TempDir tmp;
+  const std::string d = tmp.str();
   InjuryJob g = job_for(pulse_csv(d, "g"), d + "/g");
   g.cfc = "none";
   const double ref = run_injury(g).results["hic15"];
   EXPECT_NEAR(ref, 414.4651, 1e-3);  // on-grid half-sine, injury-metrics.md 1.3
   for (const std::string u : {"mps2", "mmpms2"}) {
-    const std::string dd = tmp("units_" + u);
+    const std::string dd = tmp / ("units_" + u);
+    fs::create_directories(dd);
     InjuryJob j = job_for(pulse_csv(dd, u), dd + "/out");
     j.head = {"ax_" + u, "ay_" + u, "az_" + u};
     j.cfc = "none";
@@ -112,7 +109,8 @@ TEST(InjuryJob, UnitsFromSuffixesAndOptions) {
 
 // filtered.csv feeds back in (its columns are found without --head) and, unfiltered, gives the same HIC.
 TEST(InjuryJob, ReadsItsOwnFilteredCsv) {
-  const std::string d = tmp("roundtrip");
+  const ped::test::TempDir tmp;
+  const std::string d = tmp.str();
   const InjuryRun first = run_injury(job_for(pulse_csv(d), d + "/a"));
   InjuryJob j;
   j.input = d + "/a/filtered.csv";
@@ -127,7 +125,8 @@ TEST(InjuryJob, ReadsItsOwnFilteredCsv) {
 // A unit mix-up (mm/ms^2 data declared as m/s^2 would be 1000 x too small; here m/s^2 data read as g) is
 // flagged, not silently reported.
 TEST(InjuryJob, WarnsAboutAnImplausiblePeak) {
-  const std::string d = tmp("implausible");
+  const ped::test::TempDir tmp;
+  const std::string d = tmp.str();
   InjuryJob j = job_for(pulse_csv(d, "mps2"), d + "/out");
   j.head = {"ax_mps2", "ay_mps2", "az_mps2"};
   j.units = "g";
@@ -153,12 +152,12 @@ TEST(InjuryJob, WarnsAboutAnImplausiblePeak) {
 
 class InjuryJobErrors : public ::testing::Test {
  protected:
-  void SetUp() override { d = tmp(::testing::UnitTest::GetInstance()->current_test_info()->name()); }
   void expect_error(const InjuryJob& j, const std::string& text) {
     EXPECT_THAT([&] { run_injury(j); }, ThrowsMessage<InputError>(HasSubstr(text)));
     EXPECT_FALSE(fs::exists(j.out_dir)) << "a failed input must not leave a run directory";
   }
-  std::string d;
+  const ped::test::TempDir tmp_;
+  const std::string d = tmp_.str();
 };
 
 TEST_F(InjuryJobErrors, MissingFile) {
@@ -281,7 +280,8 @@ TEST_F(InjuryJobErrors, NonFiniteValue) {
 // ---- femur and tibia section loads ----
 
 TEST(InjuryJob, FemurAndTibiaStrain) {
-  const std::string d = tmp("bones");
+  const ped::test::TempDir tmp;
+  const std::string d = tmp.str();
   std::string s = "t_ms,femur_N_kN,femur_My_kNmm,femur_Mz_kNmm,tibia_N_kN,tibia_My_kNmm,tibia_Mz_kNmm,tibia_T_kNmm\n";
   for (int k = 0; k <= 400; ++k) {
     const double t = 0.1 * k;  // ms, 10 kHz
@@ -323,7 +323,8 @@ TEST(InjuryJob, FemurAndTibiaStrain) {
 // ---- ISO-MME input ----
 
 TEST(InjuryJob, IsoMmeFolderWithAutomaticHeadChannels) {
-  const std::string d = tmp("mme");
+  const ped::test::TempDir tmp;
+  const std::string d = tmp.str();
   std::vector<double> x, y, z;
   for (int k = 0; k <= 600; ++k) {
     const double a = testing::half_sine(k * 1e-4 - 0.02, 100, 0.010) * units::g0;
@@ -352,7 +353,8 @@ TEST(InjuryJob, IsoMmeFolderWithAutomaticHeadChannels) {
 using test::run_cli;
 
 TEST(InjuryCli, ParsesOptionsAndRuns) {
-  const std::string d = tmp("cli");
+  const ped::test::TempDir tmp;
+  const std::string d = tmp.str();
   const std::string csv = pulse_csv(d);
   EXPECT_EQ(run_cli({"injury", csv, "--time", "t_s", "--head", "ax_g,ay_g,az_g", "--cfc", "none", "--risk-curve",
                      "prasad-mertz-logistic", "-o", d + "/out"}),
@@ -370,7 +372,8 @@ TEST(InjuryCli, ParsesOptionsAndRuns) {
 }
 
 TEST(InjuryCli, FractureStrainOption) {
-  const std::string d = tmp("cli_bone");
+  const ped::test::TempDir tmp;
+  const std::string d = tmp.str();
   std::string s = "t_s,N_N,My_Nm,Mz_Nm\n";
   for (int k = 0; k <= 100; ++k) s += fmt::format("{:.4f},0,{},0\n", k * 1e-4, 200.0);
   write(d + "/b.csv", s);

@@ -4,6 +4,7 @@
 
 #include "engine/core/csv.h"
 #include "engine/core/error.h"
+#include "tests/test_tmpdir.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -141,8 +142,8 @@ TEST(Rigs, EveryShippedRigRunsForEveryModel) {
 }
 
 TEST(Rigs, WritesCsvAndSummaryThroughTheRunDirectory) {
-  const std::string dir = ::testing::TempDir() + "/muscle-rig-test";
-  std::filesystem::remove_all(dir);
+  const ped::test::TempDir tmp;
+  const std::string dir = tmp / "rig";
   const RigSpec s = parse_rig(kIsometric, "rig.yaml");
   const RigResult r = run_rig(s, dir);
   const csv::Table t = csv::read(dir + "/muscle.csv");

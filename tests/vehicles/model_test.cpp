@@ -101,6 +101,7 @@ TEST(VehicleModel, ShippedVehiclesLoadAndTheirProfilesCarryTheDeclaredDimensions
     const char* name;
     double bumper_mm, ble_mm, bonnet_deg, screen_deg;
     double bumper_lo, bumper_hi, ble_lo, ble_hi;  // plausibility ranges, tb024-and-pedestrian-data.md §1.5
+                                                  // (placeholder sanity ranges there, not TB024 values) [mm]
   };
   const Expect cases[] = {{"fcr", 500, 750, 12, 30, 450, 550, 700, 800},
                           {"rds", 430, 640, 9, 24, 400, 500, 600, 700},
@@ -119,10 +120,11 @@ TEST(VehicleModel, ShippedVehiclesLoadAndTheirProfilesCarryTheDeclaredDimensions
     EXPECT_NEAR(m.dimensions.ble_height, c.ble_mm * units::mm, 1e-12);
     EXPECT_NEAR(m.dimensions.bonnet_angle, c.bonnet_deg * units::deg, 0.05 * units::deg);
     EXPECT_NEAR(m.dimensions.windscreen_angle, c.screen_deg * units::deg, 0.05 * units::deg);
-    EXPECT_GE(c.bumper_mm, c.bumper_lo);
-    EXPECT_LE(c.bumper_mm, c.bumper_hi);
-    EXPECT_GE(c.ble_mm, c.ble_lo);
-    EXPECT_LE(c.ble_mm, c.ble_hi);
+    // The loaded model's heights inside the class's plausibility range [mm] (not the table's own numbers).
+    EXPECT_GE(m.dimensions.bumper_centre_height / units::mm, c.bumper_lo);
+    EXPECT_LE(m.dimensions.bumper_centre_height / units::mm, c.bumper_hi);
+    EXPECT_GE(m.dimensions.ble_height / units::mm, c.ble_lo);
+    EXPECT_LE(m.dimensions.ble_height / units::mm, c.ble_hi);
     // The TB024 zone split, plus the rigid parts.
     for (const char* z : {"spoiler", "bumper", "ble", "bonnet", "windscreen", "a_pillar_left", "a_pillar_right", "roof_edge"})
       EXPECT_NO_THROW((void)m.zone_index(z)) << z;

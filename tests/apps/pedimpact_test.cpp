@@ -1,0 +1,214 @@
+// End-to-end tests of the real `pedimpact` executable (PED_EXE, built from apps/): exit codes 0 / 2, the exact
+// messages of bad input, and what each command writes (README "The command line"). Each case runs the program
+// through the shell in a directory of its own, with stdout and stderr captured to files.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <sstream>
+#include <string>
+
+#include "tests/test_tmpdir.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using ::testing::StartsWith;
+
+const std::string kSource = PED_SOURCE_DIR;
+
+struct Result {
+  int code = -1;    ///< the exit code, or -1 if the program did not exit normally
+  std::string out;  ///< stdout
+  std::string err;  ///< stderr
+};
+
+std::string quoted(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+nlohmann::json read_json(const std::string& path) {
+  std::ifstream in(path);
+  return nlohmann::json::parse(in);
+}
+
+/// Runs `pedimpact args...` with `cwd` as its working directory; stdout and stderr go to files in `tmp`.
+Result pedimpact(const ped::test::TempDir& tmp, const std::string& cwd, std::initializer_list<std::string> args) {
+  // Appended piece by piece: GCC 12 warns (-Wrestrict, a false positive) on "literal" + std::string&&.
+  const std::string out = tmp / "stdout.txt", err = tmp / "stderr.txt";
+  std::string cmd = "cd ";
+  cmd += quoted(cwd);
+  cmd += " && ";
+  cmd += quoted(PED_EXE);
+  for (const auto& a : args) {
+    cmd += ' ';
+    cmd += quoted(a);
+  }
+  cmd += " >";
+  cmd += quoted(out);
+  cmd += " 2>";
+  cmd += quoted(err);
+  cmd += " </dev/null";
+  const int status = std::system(cmd.c_str());
+  Result r;
+  r.code = (status != -1 && WIFEXITED(status)) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(out);
+  r.err = slurp(err);
+  return r;
+}
+
+/// A fresh, empty working directory inside `tmp` (the capture files stay outside it).
+std::string workdir(const ped::test::TempDir& tmp) {
+  const std::string d = tmp / "cwd";
+  fs::create_directories(d);
+  return d;
+}
+
+bool is_empty_dir(const std::string& d) { return fs::is_directory(d) && fs::is_empty(d); }
+
+TEST(Pedimpact, HelpListsEverySubcommand) {
+  const ped::test::TempDir tmp;
+  const Result r = pedimpact(tmp, workdir(tmp), {"--help"});
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("Usage: pedimpact [OPTIONS] SUBCOMMAND\n"));
+  EXPECT_THAT(r.out, HasSubstr("\nSubcommands:\n"));
+  for (const char* sub : {"run", "injury", "muscle", "sweep", "validate", "reproduce"})
+    EXPECT_THAT(r.out, HasSubstr(std::string("\n  ") + sub + " ")) << sub;
+  for (const char* sub : {"sweep", "validate", "reproduce"}) {  // each line says the command is reserved
+    const std::size_t at = r.out.find(std::string("\n  ") + sub + " ");
+    ASSERT_NE(at, std::string::npos) << sub;
+    EXPECT_THAT(r.out.substr(at + 1, r.out.find('\n', at + 1) - at - 1), HasSubstr("[not in this version yet]")) << sub;
+  }
+  EXPECT_EQ(r.err, "");
+}
+
+// README: `pedimpact injury data/samples/head_impact_sample.csv --time t_s --head ax_mps2,ay_mps2,az_mps2`; HIC15
+// against the sample's independent computation (data/samples/head_impact_sample.expected.yaml, 1e-9 relative as in
+// tests/injury/hand_check_test.cpp).
+TEST(Pedimpact, InjuryOnTheBundledSampleWritesTheSummary) {
+  const ped::test::TempDir tmp;
+  const std::string out = tmp / "out";
+  const Result r = pedimpact(tmp, workdir(tmp),
+                             {"injury", kSource + "/data/samples/head_impact_sample.csv", "--time", "t_s", "--head",
+                              "ax_mps2,ay_mps2,az_mps2", "-o", out});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("  HIC15 = 329.8   window [18.10, 23.90] ms"));
+  EXPECT_THAT(r.out, HasSubstr("results in " + out + "/ (injury.json, filtered.csv, summary.json, run.log)"));
+  const nlohmann::json s = read_json(out + "/summary.json");
+  EXPECT_EQ(s["status"], "normal termination");
+  EXPECT_EQ(s["command"], "injury");
+  ASSERT_TRUE(s["results"].contains("hic15")) << s.dump(1);
+  const double expected =
+      YAML::LoadFile(kSource + "/data/samples/head_impact_sample.expected.yaml")["cfc1000"]["hic15"].as<double>();
+  EXPECT_NEAR(s["results"]["hic15"].get<double>(), expected, 1e-9 * expected);
+  EXPECT_TRUE(is_empty_dir(workdir(tmp))) << "with -o nothing goes to the working directory";
+}
+
+TEST(Pedimpact, InjuryMissingFileIsOneLineAndExitCode2) {
+  const ped::test::TempDir tmp;
+  const std::string in = tmp / "nope.csv", out = tmp / "out";
+  const Result r = pedimpact(tmp, workdir(tmp), {"injury", in, "--head", "ax_g,ay_g,az_g", "-o", out});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, "pedimpact injury: error: " + in + ": cannot open the file (does it exist and is it readable?)\n");
+  EXPECT_EQ(r.out, "");
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_TRUE(is_empty_dir(workdir(tmp)));
+}
+
+TEST(Pedimpact, InjuryUnknownColumnNamesItAndTheColumns) {
+  const ped::test::TempDir tmp;
+  const std::string in = kSource + "/data/samples/head_impact_sample.csv", out = tmp / "out";
+  const Result r =
+      pedimpact(tmp, workdir(tmp), {"injury", in, "--time", "t_s", "--head", "ax_mps2,ay_mps2,aZ_mps2", "-o", out});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, "pedimpact injury: error: " + in +
+                       ": no column 'aZ_mps2' (the columns are: t_s, ax_mps2, ay_mps2, az_mps2)\n");
+  EXPECT_FALSE(fs::exists(out));
+}
+
+// README "Single-muscle rigs": the concentric piglet experiment with the 100 g load.
+TEST(Pedimpact, MuscleRigWritesCsvAndSummary) {
+  const ped::test::TempDir tmp;
+  const std::string out = tmp / "rig";
+  const Result r = pedimpact(tmp, workdir(tmp), {"muscle", kSource + "/data/muscles/rigs/piglet_isotonic.yaml", "-o", out});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_THAT(r.out, StartsWith("muscle rig piglet_isotonic (isotonic, ehtm, cvode): F_MTC peak "));
+  EXPECT_THAT(r.out, HasSubstr(" -> " + out + "\n"));
+  const nlohmann::json s = read_json(out + "/summary.json");
+  EXPECT_EQ(s["status"], "normal termination");
+  for (const char* k : {"f_mtc_peak_N", "v_ce_min_mps", "q_peak"}) EXPECT_TRUE(s.contains(k)) << k;
+  EXPECT_TRUE(fs::exists(out + "/muscle.csv"));
+}
+
+// README "Scenario files": every problem with file:line:column, key path, expected and found; exit code 2 and
+// nothing written ("reported in one clear message before anything is written").
+TEST(Pedimpact, RunWithABadScenarioReportsEveryProblemAndWritesNothing) {
+  const ped::test::TempDir tmp;
+  const std::string scn = tmp / "scn.yaml", out = tmp / "out";
+  std::ofstream(scn) << "name: bad\n"
+                        "vehicle:\n"
+                        "  type: fcr\n"
+                        "  speed_kmh: -5\n"
+                        "simulation:\n"
+                        "  dt_s: 1.0e-4\n"
+                        "  duraton_s: 0.1\n";
+  const std::string cwd = workdir(tmp);
+  const Result r = pedimpact(tmp, cwd, {"run", scn, "-o", out});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, "pedimpact run: error: 2 problems in " + scn + ":\n  " + scn +
+                       ":4:14: vehicle.speed_kmh: expected a number in (0, 200] km/h, found -5\n  " + scn +
+                       ":7:3: simulation.duraton_s: unknown key (did you mean 'duration_s'?)\n");
+  EXPECT_EQ(r.out, "");
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_TRUE(is_empty_dir(cwd)) << "no results/ folder either";
+}
+
+// A real run: quiet standing, rigid body, 20 ms.
+TEST(Pedimpact, RunStandingRigidShortEndsInNormalTermination) {
+  const ped::test::TempDir tmp;
+  const std::string out = tmp / "standing";
+  const Result r = pedimpact(tmp, workdir(tmp),
+                             {"run", kSource + "/scenarios/standing.yaml", "--set", "body.soft_muscles=false", "--set",
+                              "simulation.duration_s=0.02", "-o", out, "--no-report"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out, "pedimpact run standing: normal termination; results in " + out + "\n");
+  const nlohmann::json s = read_json(out + "/summary.json");
+  EXPECT_EQ(s["status"], "normal termination");
+  EXPECT_FALSE(s.contains("reason"));
+  EXPECT_NEAR(s["simulated_time_s"].get<double>(), 0.02, 1e-9);
+  for (const char* f : {"trajectories.csv", "joints.csv", "timeseries.csv", "run.log"})
+    EXPECT_TRUE(fs::exists(out + "/" + f)) << f;
+  EXPECT_FALSE(fs::exists(out + "/report.html")) << "--no-report";
+}
+
+TEST(Pedimpact, ReservedCommandsSaySoAndExitWith2) {
+  for (const std::string cmd : {"sweep", "validate", "reproduce"}) {
+    SCOPED_TRACE(cmd);
+    const ped::test::TempDir tmp;
+    const std::string cwd = workdir(tmp);
+    const Result r = pedimpact(tmp, cwd, {cmd});
+    EXPECT_EQ(r.code, 2);
+    EXPECT_EQ(r.err, "pedimpact " + cmd + ": error: '" + cmd +
+                         "' is reserved for a later pedimpact version and is not available in this build\n");
+    EXPECT_EQ(r.out, "");
+    EXPECT_TRUE(is_empty_dir(cwd));
+  }
+}
+
+}  // namespace
