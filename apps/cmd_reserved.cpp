@@ -16,7 +16,6 @@ struct Reserved {
 };
 
 constexpr Reserved kReserved[] = {
-    {"compare", "Run one scenario with passive, 1D and hybrid muscles side by side and compare the results"},
     {"sweep", "Run a study (a sweep over scenario keys) on all cores or an MPI cluster, resumable"},
     {"validate", "Run the validation suite (analytic cases, second engine, published experiments) and report"},
     {"reproduce", "Reproduce the paper's experiments: pedimpact reproduce paper"},

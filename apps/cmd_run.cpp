@@ -1,11 +1,11 @@
 // pedimpact run SCENARIO.yaml [-o DIR] [--set key.path=value ...]
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
 
 #include <spdlog/spdlog.h>
 
 #include "apps/command.h"
+#include "apps/signals.h"
 #include "engine/core/error.h"
 #include "engine/core/output.h"
 #include "scenarios/run.h"
@@ -14,11 +14,6 @@
 namespace ped::app {
 
 namespace {
-
-// The one piece of process-wide state the CLI keeps: a signal arrived. Simulation code never sees it; the run
-// loop's on_sample callback turns it into an orderly "error termination".
-volatile std::sig_atomic_t g_signal = 0;
-extern "C" void on_signal(int sig) { g_signal = sig; }
 
 struct RunArgs {
   std::vector<std::string> scenarios;
@@ -48,8 +43,7 @@ void add_run_command(CLI::App& app, Registry& reg) {
     std::vector<scenarios::Scenario> list;
     for (const auto& f : args->scenarios) list.push_back(scenarios::load_scenario(f, args->overrides));
     const bool many = list.size() > 1;
-    std::signal(SIGINT, on_signal);
-    std::signal(SIGTERM, on_signal);
+    catch_signals();
     int failed = 0;
     for (const auto& s : list) {
       const std::filesystem::path base = std::filesystem::path(args->out_dir.empty() ? "results" : args->out_dir);
@@ -63,14 +57,14 @@ void add_run_command(CLI::App& app, Registry& reg) {
       opt.report = !args->no_report;
       opt.on_sample = [&progress](double t) {
         progress.update(t);
-        return g_signal == 0;
+        return !interrupted();
       };
-      const bool ok = scenarios::run_scenario(s, out, opt);
+      const bool ok = scenarios::run_scenario(s, &out, opt).ok();
       progress.done();
       failed += ok ? 0 : 1;
       std::printf("pedimpact run %s: %s; results in %s\n", s.name.c_str(), ok ? "normal termination" : "error termination",
                   dir.c_str());
-      if (g_signal != 0) break;
+      if (interrupted()) break;
     }
     return failed == 0 ? 0 : 1;
   });

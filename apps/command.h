@@ -23,10 +23,11 @@ struct Registry {
 };
 
 // One function per subcommand, each in apps/cmd_<name>.cpp.
+void add_compare_command(CLI::App& app, Registry& reg);
 void add_injury_command(CLI::App& app, Registry& reg);
 void add_muscle_command(CLI::App& app, Registry& reg);
 void add_run_command(CLI::App& app, Registry& reg);
-/// Names reserved for later issues (compare, sweep, validate, reproduce): they say so and exit 2.
+/// Names reserved for later issues (sweep, validate, reproduce): they say so and exit 2.
 void add_reserved_commands(CLI::App& app, Registry& reg);
 
 }  // namespace ped::app

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
 
   ped::app::Registry reg;
   ped::app::add_run_command(app, reg);
+  ped::app::add_compare_command(app, reg);
   ped::app::add_injury_command(app, reg);
   ped::app::add_muscle_command(app, reg);
   ped::app::add_reserved_commands(app, reg);

@@ -1,7 +1,7 @@
 # ped::bodies: the AM50 pedestrian body model (data/bodies/am50): loading and validation, passive joint laws,
 # posture solver, landmarks and sections (engine-independent), and its assembly into an engine World.
 ped_module(NAME bodies
-  SOURCES kinematics.cpp passive.cpp model.cpp anthropometry.cpp load.cpp posture.cpp measure.cpp assemble.cpp
+  SOURCES kinematics.cpp passive.cpp model.cpp anthropometry.cpp load.cpp posture.cpp measure.cpp assemble.cpp passive_joints.cpp
   PUBLIC_DEPS ped::core ped::injury ped::engine_api Eigen3::Eigen fmt::fmt)
 
 # Soft 3D leg-muscle volumes (issue 5): meshing, materials, strands, stable step.

@@ -40,7 +40,9 @@ nlohmann::json plot_json(const ReportPlot& p) {
   j["x_label"] = p.x_label;
   j["y_label"] = p.y_label;
   j["equal_aspect"] = p.equal_aspect;
-  if (p.shade_x) j["shade"] = {p.shade_x->first, p.shade_x->second, p.shade_label};
+  j["shades"] = nlohmann::json::array();
+  if (p.shade_x) j["shades"].push_back({p.shade_x->first, p.shade_x->second, p.shade_label, ""});
+  for (const auto& sh : p.shades) j["shades"].push_back({sh.x0, sh.x1, sh.label, sh.color});
   j["series"] = nlohmann::json::array();
   for (const auto& s0 : p.series) {
     const ReportSeries s = decimate(s0);
@@ -65,6 +67,8 @@ main{padding:18px 28px;max-width:1400px}
 table.facts{border-collapse:collapse;background:#fff;box-shadow:0 1px 2px #0002;margin-bottom:18px}
 table.facts td{padding:5px 14px;border-bottom:1px solid #e4e7ec;font-size:14px}
 table.facts td:first-child{color:#555}table.facts td:last-child{font-weight:600;font-variant-numeric:tabular-nums}
+table.compare th{padding:6px 14px;text-align:left;font-size:14px;border-bottom:2px solid #1d2330}
+table.compare td{font-weight:600;font-variant-numeric:tabular-nums}table.compare td:first-child{font-weight:400}
 .grid{display:grid;grid-template-columns:repeat(auto-fill,minmax(560px,1fr));gap:16px}
 .snaps{display:grid;grid-template-columns:repeat(auto-fill,minmax(300px,1fr));gap:12px;margin-top:16px}
 .card{background:#fff;box-shadow:0 1px 2px #0002;padding:10px 12px;border-radius:4px}
@@ -75,10 +79,12 @@ footer{padding:12px 28px;color:#666;font-size:12px}
 constexpr const char* kScript = R"(
 (function(){
   const palette=['#1f77b4','#d62728','#2ca02c','#ff7f0e','#9467bd','#8c564b','#e377c2','#7f7f7f','#bcbd22','#17becf'];
-  const shadePlugin={id:'pedShade',beforeDatasetsDraw(chart){const s=chart.options.plugins.pedShade;if(!s||!s.range)return;
-    const xa=chart.scales.x,ya=chart.scales.y,ctx=chart.ctx;const x1=xa.getPixelForValue(s.range[0]),x2=xa.getPixelForValue(s.range[1]);
-    ctx.save();ctx.fillStyle='rgba(255,165,0,0.22)';ctx.fillRect(x1,ya.top,x2-x1,ya.bottom-ya.top);
-    ctx.fillStyle='#a65f00';ctx.font='12px sans-serif';ctx.fillText(s.label||'',x1+4,ya.top+14);ctx.restore();}};
+  const shadePlugin={id:'pedShade',beforeDatasetsDraw(chart){const s=chart.options.plugins.pedShade;if(!s||!s.ranges)return;
+    const xa=chart.scales.x,ya=chart.scales.y,ctx=chart.ctx;
+    s.ranges.forEach((r,k)=>{const x1=xa.getPixelForValue(r[0]),x2=xa.getPixelForValue(r[1]);ctx.save();
+      ctx.globalAlpha=0.22;ctx.fillStyle=r[3]||'rgb(255,165,0)';ctx.fillRect(x1,ya.top,Math.max(x2-x1,1),ya.bottom-ya.top);
+      ctx.globalAlpha=1;ctx.fillStyle=r[3]||'#a65f00';ctx.font='12px sans-serif';ctx.fillText(r[2]||'',x1+4,ya.top+14+14*k);
+      ctx.restore();});}};
   window.pedCharts=[];window.pedErrors=window.pedErrors||[];
   function make(el,p){
     const datasets=p.series.map((s,i)=>({label:s.label,data:s.data,showLine:!s.points_only,pointRadius:s.points_only?5:0,
@@ -86,7 +92,7 @@ constexpr const char* kScript = R"(
       borderColor:s.color||palette[i%palette.length],backgroundColor:s.color||palette[i%palette.length]}));
     const opts={animation:false,responsive:true,maintainAspectRatio:true,aspectRatio:p.equal_aspect?1.0:1.7,parsing:false,
       scales:{x:{type:'linear',title:{display:true,text:p.x_label}},y:{type:'linear',title:{display:true,text:p.y_label}}},
-      plugins:{legend:{labels:{boxWidth:14,filter:item=>!!item.text}},pedShade:{range:p.shade?[p.shade[0],p.shade[1]]:null,label:p.shade?p.shade[2]:''}}};
+      plugins:{legend:{labels:{boxWidth:14,filter:item=>!!item.text}},pedShade:{ranges:p.shades}}};
     if(p.equal_aspect){let xs=[],ys=[];p.series.forEach(s=>s.data.forEach(d=>{xs.push(d.x);ys.push(d.y);}));
       if(xs.length){const x0=Math.min(...xs),x1=Math.max(...xs),y0=Math.min(...ys),y1=Math.max(...ys);
         const span=Math.max(x1-x0,y1-y0)*1.08+1e-9,cx=(x0+x1)/2,cy=(y0+y1)/2;
@@ -153,7 +159,17 @@ void write_report(const Report& r, const std::string& path, const std::string& c
   html += "<header><h1>" + html_escape(r.title) + "</h1><p>" + html_escape(r.subtitle) + "</p></header>\n<main>\n";
   html += "<table class=\"facts\">\n";
   for (const auto& [k, v] : r.facts) html += "<tr><td>" + html_escape(k) + "</td><td>" + html_escape(v) + "</td></tr>\n";
-  html += "</table>\n<div class=\"grid\" id=\"plots\"></div>\n";
+  html += "</table>\n";
+  if (!r.table.empty()) {
+    html += "<table class=\"facts compare\">\n";
+    for (std::size_t i = 0; i < r.table.size(); ++i) {
+      html += "<tr>";
+      for (const auto& c : r.table[i]) html += (i == 0 ? "<th>" : "<td>") + html_escape(c) + (i == 0 ? "</th>" : "</td>");
+      html += "</tr>\n";
+    }
+    html += "</table>\n";
+  }
+  html += "<div class=\"grid\" id=\"plots\"></div>\n";
   if (!r.snapshots.empty()) html += "<h2 style=\"font-size:17px;margin:22px 0 0\">Kinematic snapshots</h2>\n";
   html += "<div class=\"snaps\" id=\"snaps\"></div>\n</main>\n";
   html += "<footer>" + html_escape(r.footer) + "</footer>\n";

@@ -23,12 +23,20 @@ struct ReportPlot {
   std::optional<std::pair<double, double>> shade_x;  ///< shaded x interval (e.g. the HIC15 window)
   std::string shade_label;
   bool equal_aspect = false;  ///< x and y in the same units at the same scale (trajectories, snapshots)
+  /// More shaded x intervals, each in its own colour (e.g. one HIC15 window per compared run).
+  struct Shade {
+    double x0 = 0.0, x1 = 0.0;
+    std::string label, color;  ///< CSS colour; empty = the default orange
+  };
+  std::vector<Shade> shades = {};
 };
 
 struct Report {
   std::string title;
   std::string subtitle;
   std::vector<std::pair<std::string, std::string>> facts;  ///< headline numbers: name, value with unit
+  /// A table of numbers side by side (first row: the header), e.g. the runs of `pedimpact compare`.
+  std::vector<std::vector<std::string>> table;
   std::vector<ReportPlot> plots;
   std::vector<ReportPlot> snapshots;  ///< small multiples (kinematic snapshots)
   std::string footer;

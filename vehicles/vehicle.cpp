@@ -11,21 +11,36 @@ namespace ped::vehicles {
 using engine::BodyId;
 using engine::Pose;
 
-Vehicle::Vehicle(VehicleModel model, VehicleMotion motion, const Pose& X_WV0)
-    : model_(std::move(model)), motion_(motion), X_WV0_(X_WV0), X_WV_(X_WV0) {
+std::vector<ContactTarget> shape_targets(const engine::World& world, std::span<const BodyId> bodies) {
+  std::vector<ContactTarget> out;
+  for (BodyId b : bodies) {
+    const auto& desc = world.body_desc(b);
+    for (std::size_t i = 0; i < desc.shapes.size(); ++i) out.push_back({b, desc.shapes[i], fmt::format("{}/{}", desc.name, i)});
+  }
+  return out;
+}
+
+Vehicle::Vehicle(VehicleModel model, VehicleMotion motion, const Pose& X_WV0, std::vector<ContactTarget> targets,
+                 std::vector<SoftContactTarget> soft_targets)
+    : motion_(motion), X_WV0_(X_WV0), X_WV_(X_WV0), contact_(std::move(model), std::move(targets), std::move(soft_targets)) {
   validate(motion_);
   state_ = motion_state(motion_, 0.0);
 }
 
+engine::ElementEnergy Vehicle::energy() const {
+  const ContactEnergy& e = contact_.energy();
+  return {e.work_on_targets, e.stored, e.dissipated()};
+}
+
 BodyId Vehicle::add_to(engine::World& world) {
-  check(!body_.valid(), "vehicle '{}': add_to() was already called", model_.name);
+  check(!body_.valid(), "vehicle '{}': add_to() was already called", model().name);
   engine::BodyDesc d;
-  d.name = model_.name;
+  d.name = model().name;
   d.filter = {0u, 0u};  // collides with nothing: the zone contact is computed by VehicleContact
   const engine::Vec3 fwd = forward_direction(X_WV0_);
   d.linear_velocity = fwd * motion_.speed;
-  if (model_.dynamics) {
-    const auto& dyn = *model_.dynamics;
+  if (model().dynamics) {
+    const auto& dyn = *model().dynamics;
     d.motion = engine::Motion::dynamic;
     d.mass = dyn.mass;
     d.inertia = dyn.inertia;  // B axes = V axes
@@ -38,54 +53,30 @@ BodyId Vehicle::add_to(engine::World& world) {
   return body_;
 }
 
-void Vehicle::add_target(const ContactTarget& t) {
-  check(!contact_, "vehicle '{}': contact targets must be added before the first step", model_.name);
-  targets_.push_back(t);
-}
-
-void Vehicle::add_soft_target(const SoftContactTarget& t) {
-  check(!contact_, "vehicle '{}': contact targets must be added before the first step", model_.name);
-  soft_targets_.push_back(t);
-}
-
-void Vehicle::add_targets(const engine::World& world, std::span<const BodyId> bodies) {
-  for (BodyId b : bodies) {
-    const auto& desc = world.body_desc(b);
-    for (std::size_t i = 0; i < desc.shapes.size(); ++i)
-      add_target({b, desc.shapes[i], fmt::format("{}/{}", desc.name, i)});
-  }
-}
-
-const VehicleContact& Vehicle::contact() const {
-  check(contact_.has_value(), "vehicle '{}': no contact computed yet (call before_step first)", model_.name);
-  return *contact_;
-}
-
 Kinematics Vehicle::vehicle_kinematics(const engine::World& world) const {
   const auto s = world.body_state(body_);
   Kinematics k;
   k.pose = s.pose;
   k.v = s.linear_velocity;
   k.w = s.angular_velocity;
-  k.mass = model_.dynamics ? model_.dynamics->mass : std::numeric_limits<double>::infinity();
+  k.mass = model().dynamics ? model().dynamics->mass : std::numeric_limits<double>::infinity();
   return k;
 }
 
 void Vehicle::before_step(engine::World& world) {
-  check(body_.valid(), "vehicle '{}': add_to() must be called before stepping", model_.name);
-  if (!contact_) contact_.emplace(model_, targets_, soft_targets_);
+  check(body_.valid(), "vehicle '{}': add_to() must be called before stepping", model().name);
   const double t = world.time();
   const double h = world.settings().dt;
   state_ = motion_state(motion_, t);
   const engine::Vec3 fwd = forward_direction(X_WV0_);
 
-  if (!model_.dynamics) {
+  if (!model().dynamics) {
     // Prescribed: pose at t, and the mean velocity over the step so that the body lands on the law at t + h.
     X_WV_ = vehicle_pose(X_WV0_, state_.travel);
     const double v_mean = (motion_state(motion_, t + h).travel - state_.travel) / h;
     world.set_body_state(body_, {X_WV_, fwd * v_mean, engine::Vec3::Zero()});
   } else {
-    const auto& dyn = *model_.dynamics;
+    const auto& dyn = *model().dynamics;
     const auto s = world.body_state(body_);
     X_WV_ = s.pose * Pose::from(-dyn.com);
     // Mount: spring-damper to the prescribed COM path, in the axes of the initial vehicle frame.
@@ -115,13 +106,13 @@ void Vehicle::before_step(engine::World& world) {
 
   if (!checked_) {
     checked_ = true;
-    const auto st = contact_->stability(h, query);  // loads are held constant over the whole step;
+    const auto st = contact_.stability(h, query);  // loads are held constant over the whole step;
     if (!st.empty() && st.front().rho > 2.0) {
       const auto& w = st.front();
       throw InputError(fmt::format(
           "vehicle '{}': zone '{}' against '{}' is too stiff for the time step: rho = {:.3g} > 2 (k = {:.3g} N/m on "
           "{:.3g} kg at h = {:g} s); reduce simulation.dt_s below {:.3g} s",
-          model_.name, model_.zones[static_cast<std::size_t>(w.zone)].name,
+          model().name, model().zones[static_cast<std::size_t>(w.zone)].name,
           w.name, w.rho, w.stiffness, w.mass, h,
           h * std::sqrt(2.0 / w.rho) * 0.99));
     }
@@ -131,14 +122,14 @@ void Vehicle::before_step(engine::World& world) {
     return SoftKinematics{world.node_positions(sb), world.node_velocities(sb)};
   };
   const Kinematics veh = vehicle_kinematics(world);
-  contact_->compute(t, h, X_WV_, veh, query, soft_query);
-  for (const auto& c : contact_->contacts()) {
+  contact_.compute(t, h, X_WV_, veh, query, soft_query);
+  for (const auto& c : contact_.contacts()) {
     world.add_force(c.body, c.force_W, c.point_W);
-    if (model_.dynamics) world.add_force(body_, -c.force_W, c.point_W);
+    if (model().dynamics) world.add_force(body_, -c.force_W, c.point_W);
   }
-  for (const auto& f : contact_->node_forces()) {
-    world.add_nodal_force(soft_targets_[static_cast<std::size_t>(f.soft)].body, f.node, f.force_W);
-    if (model_.dynamics) world.add_force(body_, -f.force_W, f.point_W);
+  for (const auto& f : contact_.node_forces()) {
+    world.add_nodal_force(contact_.soft_targets()[static_cast<std::size_t>(f.soft)].body, f.node, f.force_W);
+    if (model().dynamics) world.add_force(body_, -f.force_W, f.point_W);
   }
 }
 

@@ -6,17 +6,19 @@
 // collision never touches it (no pedestrian contact, no ground contact); the body is there so that its pose
 // and velocity show up in the outputs like any other body.
 //
+// The vehicle is a force element (engine/api/force_element.h): apply() is before_step().
+//
 // Use:
-//   Vehicle car(load_vehicle(vehicle_file("fcr")), motion, X_WV0);
+//   Vehicle car(load_vehicle(vehicle_file("fcr")), motion, X_WV0, shape_targets(world, pedestrian_bodies));
 //   car.add_to(world);
-//   car.add_targets(world, pedestrian_bodies);  // every collision shape of those bodies
-//   for (...) { car.before_step(world); world.step(); }
+//   for (...) { car.apply(world); world.step(); car.settle(world); }
 #pragma once
 
 #include <span>
 #include <string>
 #include <vector>
 
+#include "engine/api/force_element.h"
 #include "engine/api/world.h"
 #include "vehicles/contact.h"
 #include "vehicles/model.h"
@@ -24,19 +26,27 @@
 
 namespace ped::vehicles {
 
-class Vehicle {
+/// Every collision shape of these bodies as a contact target (target name "<body name>/<shape index>").
+std::vector<ContactTarget> shape_targets(const engine::World& world, std::span<const engine::BodyId> bodies);
+
+class Vehicle final : public engine::ForceElement {
  public:
-  /// X_WV0: pose of the vehicle frame V at t = 0 (the vehicle moves along -x_V). Validates the motion.
-  Vehicle(VehicleModel model, VehicleMotion motion, const engine::Pose& X_WV0);
+  /// X_WV0: pose of the vehicle frame V at t = 0 (the vehicle moves along -x_V); what it touches: rigid shapes
+  /// and soft bodies' nodes (contact.h). Validates the motion and the targets (ped::InputError).
+  Vehicle(VehicleModel model, VehicleMotion motion, const engine::Pose& X_WV0, std::vector<ContactTarget> targets,
+          std::vector<SoftContactTarget> soft_targets = {});
 
   /// Adds the vehicle body (named after the model) to the world; returns its id. Call once.
   engine::BodyId add_to(engine::World& world);
-  /// Adds every collision shape of these bodies as contact targets (target name "<body name>/<shape index>").
-  /// Call after add_to() and before the first before_step().
-  void add_targets(const engine::World& world, std::span<const engine::BodyId> bodies);
-  void add_target(const ContactTarget& target);
-  /// A soft body the vehicle touches node by node (contact.h SoftContactTarget). Before the first before_step().
-  void add_soft_target(const SoftContactTarget& target);
+
+  // ForceElement: apply() = before_step(); the contact accounts its work itself (mean velocities over the
+  // step, at the next compute), so settle() has nothing to do.
+  std::string name() const override { return "vehicle"; }
+  void apply(engine::World& world) override { before_step(world); }
+  void settle(const engine::World&) override {}
+  /// work: of the zone forces on the pedestrian (ContactEnergy::work_on_targets); stored: the contacts'
+  /// recoverable elastic energy; dissipated: hysteresis, damping and friction [J].
+  engine::ElementEnergy energy() const override;
 
   /// Before every World::step(): prescribes the vehicle's motion over the step (kinematic) or applies its mount
   /// and weight-compensation loads (dynamic), computes the zone contact forces at the current configuration
@@ -45,26 +55,23 @@ class Vehicle {
   void before_step(engine::World& world);
 
   engine::BodyId body() const { return body_; }
-  const VehicleModel& model() const { return contact().model(); }
+  const VehicleModel& model() const { return contact_.model(); }
   const VehicleMotion& motion() const { return motion_; }
   /// State of the motion law at the time of the last before_step().
   const VehicleState& state() const { return state_; }
   /// Pose of the vehicle frame V in W at the last before_step() (prescribed or, when dynamic, the body's).
   const engine::Pose& frame() const { return X_WV_; }
-  const VehicleContact& contact() const;
+  const VehicleContact& contact() const { return contact_; }
 
  private:
   Kinematics vehicle_kinematics(const engine::World& world) const;
 
-  VehicleModel model_;
   VehicleMotion motion_;
   engine::Pose X_WV0_;
   engine::Pose X_WV_;
   VehicleState state_;
   engine::BodyId body_;
-  std::vector<ContactTarget> targets_;
-  std::vector<SoftContactTarget> soft_targets_;
-  std::optional<VehicleContact> contact_;
+  VehicleContact contact_;
   bool checked_ = false;
 };
 

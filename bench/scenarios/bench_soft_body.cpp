@@ -44,7 +44,7 @@ int main(int argc, char** argv) {
     opt.report = false;
     const auto w0 = std::chrono::steady_clock::now();
     const std::clock_t c0 = std::clock();
-    const bool ok = ped::scenarios::run_scenario(s, out, opt);
+    const bool ok = ped::scenarios::run_scenario(s, &out, opt).ok();
     const double cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
     const auto& sm = out.summary();

@@ -27,6 +27,7 @@
 #include "bodies/model.h"
 #include "bodies/soft/muscle_set.h"
 #include "bodies/soft/soft_body.h"
+#include "engine/api/force_element.h"
 #include "engine/api/world.h"
 
 namespace ped::bodies::soft {
@@ -116,6 +117,29 @@ Tethers make_tethers(const engine::World& world, const AssembledBody& body, cons
                      double damping_ratio);
 /// Applies the tether loads for the next step of length dt [s] and updates the energy bookkeeping.
 void apply_tethers(engine::World& world, const AssembledBody& body, const SoftLegs& legs, Tethers& tethers, double dt);
+
+/// The tethers as a force element ("tethers"): apply_tethers() every step. Its energy: stored = the tethers'
+/// elastic energy at the last apply(), dissipated = the dampers' work since t0, and the work on the bodies
+/// (nodes and segments; the tethers are internal to the pedestrian) work = -(stored + dissipated), the rest
+/// state holding none.
+class TetherLoads final : public engine::ForceElement {
+ public:
+  /// `body` and `legs` must outlive the element.
+  TetherLoads(Tethers tethers, const AssembledBody& body, const SoftLegs& legs)
+      : tethers_(std::move(tethers)), body_(&body), legs_(&legs) {}
+  std::string name() const override { return "tethers"; }
+  void apply(engine::World& world) override { apply_tethers(world, *body_, *legs_, tethers_, world.settings().dt); }
+  void settle(const engine::World&) override {}
+  engine::ElementEnergy energy() const override {
+    return {-(tethers_.stored + tethers_.dissipated), tethers_.stored, tethers_.dissipated};
+  }
+  const Tethers& tethers() const { return tethers_; }
+
+ private:
+  Tethers tethers_;
+  const AssembledBody* body_;
+  const SoftLegs* legs_;
+};
 
 /// Largest anchor error [m] and smallest volume ratio J [-] over the soft bodies (World queries).
 double soft_anchor_error_max(const engine::World& world, const SoftLegs& legs);

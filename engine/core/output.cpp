@@ -19,6 +19,8 @@ namespace ped::output {
 
 namespace fs = std::filesystem;
 
+const char* version() { return PED_VERSION; }
+
 void write_json_atomic(const std::string& path, const nlohmann::json& j) {
   const std::string tmp = path + ".part";
   {

@@ -22,6 +22,9 @@ namespace ped::output {
 inline constexpr const char* kNormal = "normal termination";
 inline constexpr const char* kError = "error termination";
 
+/// The pedimpact version of this build (as in summary.json pedimpact_version).
+const char* version();
+
 /// Writes `j` (pretty-printed) to `path` through a temporary file and a rename.
 void write_json_atomic(const std::string& path, const nlohmann::json& j);
 

@@ -43,7 +43,7 @@ Ran run(const std::string& file, const std::vector<std::string>& set, const std:
     RunOptions opt;
     opt.report = false;
     opt.on_sample = std::move(on_sample);
-    r.ok = run_scenario(s, out, opt);
+    r.ok = run_scenario(s, &out, opt).ok();
   }
   r.summary = read_json(r.dir / "summary.json");
   return r;
@@ -277,7 +277,7 @@ TEST(ImpactRun, VehicleThatMissesThePedestrianIsAnInputError) {
   const auto dir = fs::temp_directory_path() / fmt::format("ped_run_miss_{}", ::getpid());
   try {
     ped::output::RunDirectory out(dir.string(), "run");
-    run_scenario(s, out);
+    run_scenario(s, &out);
     FAIL() << "expected InputError";
   } catch (const ped::InputError& e) {
     EXPECT_THAT(e.what(), HasSubstr("vehicle 'fcr': it does not reach the pedestrian at vehicle.lateral_offset_m = 1.9 m"));

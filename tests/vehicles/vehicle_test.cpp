@@ -44,7 +44,7 @@ eng::BodyId add_sphere(eng::World& w, const std::string& name, double r, double 
 TEST_P(VehicleWorld, KinematicVehicleFollowsTheMotionLaw) {
   auto w = world();
   const eng::Pose X0 = eng::Pose::from(eng::Vec3(2.0, 0.0, 0.0));
-  Vehicle car(load_vehicle(vehicle_file("fcr")), VehicleMotion{10.0, 0.02, 8.0}, X0);
+  Vehicle car(load_vehicle(vehicle_file("fcr")), VehicleMotion{10.0, 0.02, 8.0}, X0, {});
   const auto id = car.add_to(*w);
   EXPECT_EQ(w->body_desc(id).name, "fcr");
   EXPECT_EQ(w->body_desc(id).motion, eng::Motion::kinematic);
@@ -63,10 +63,9 @@ TEST_P(VehicleWorld, PushesAPedestrianShapeWithItsOwnContactOnly) {
   auto w = world();
   // A 4 kg "leg" sphere at bumper height, 20 mm in front of the FCR bumper; the car at 8 m/s.
   const auto leg = add_sphere(*w, "leg", 0.06, 4.0, {-0.08, 0.0, 0.5});
-  Vehicle car(load_vehicle(vehicle_file("fcr")), VehicleMotion{8.0}, eng::Pose{});
-  car.add_to(*w);
   const eng::BodyId targets[] = {leg};
-  car.add_targets(*w, targets);
+  Vehicle car(load_vehicle(vehicle_file("fcr")), VehicleMotion{8.0}, eng::Pose{}, shape_targets(*w, targets));
+  car.add_to(*w);
   double peak = 0.0;
   for (int i = 0; i < 300; ++i) {
     car.before_step(*w);
@@ -84,10 +83,9 @@ TEST_P(VehicleWorld, PushesAPedestrianShapeWithItsOwnContactOnly) {
 TEST_P(VehicleWorld, StabilityGuardNamesTheZoneAndTheStepToUse) {
   auto w = world(2e-3);
   const auto hand = add_sphere(*w, "hand", 0.04, 0.4, {-1.0, 0.0, 1.5});
-  Vehicle car(load_vehicle(vehicle_file("fcr")), VehicleMotion{10.0}, eng::Pose{});
-  car.add_to(*w);
   const eng::BodyId targets[] = {hand};
-  car.add_targets(*w, targets);
+  Vehicle car(load_vehicle(vehicle_file("fcr")), VehicleMotion{10.0}, eng::Pose{}, shape_targets(*w, targets));
+  car.add_to(*w);
   try {
     car.before_step(*w);
     FAIL() << "expected InputError";

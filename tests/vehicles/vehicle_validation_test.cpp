@@ -64,11 +64,10 @@ TEST_P(VehicleEngine, DynamicRigidImpactorOnRigidLegConservesMomentum) {
   d.pose = eng::Pose::from(eng::Vec3(-0.06, 0.0, 0.6));
   d.shapes = {eng::Shape::capsule(0.05, 0.5)};
   const auto leg = w->add_body(d);
-  Vehicle car(parse_vehicle(kImpactor, "impactor.yaml"), VehicleMotion{11.11}, eng::Pose{});
+  const eng::BodyId targets[] = {leg};
+  Vehicle car(parse_vehicle(kImpactor, "impactor.yaml"), VehicleMotion{11.11}, eng::Pose{}, shape_targets(*w, targets));
   const auto body = car.add_to(*w);
   EXPECT_EQ(w->body_desc(body).motion, eng::Motion::dynamic);
-  const eng::BodyId targets[] = {leg};
-  car.add_targets(*w, targets);
   auto momentum = [&]() -> eng::Vec3 { return 50.0 * w->linear_velocity(body) + 10.0 * w->linear_velocity(leg); };
   const eng::Vec3 p0 = momentum();
   EXPECT_NEAR(p0.x(), -555.5, 1e-9);

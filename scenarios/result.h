@@ -1,0 +1,144 @@
+// RunResult: what one impact run gives, as a typed value (muscles/rig.h's RigResult is the model). run_scenario()
+// returns it whether or not files are written; summary.json and report.html are made from it (summary.h,
+// report_builder.h), and `pedimpact compare` puts several side by side without reading any file back.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "injury/head.h"
+
+namespace ped::scenarios {
+
+/// The run as simulated: engine, sizes, timings.
+struct RunFacts {
+  double simulated_time_s = 0.0;
+  std::int64_t steps = 0;
+  double engine_step_wall_s = 0.0;  ///< wall time inside World::step() [s] (the rest: our loads and outputs)
+  double wall_time_s = 0.0;         ///< the whole run: building, stepping, outputs (run_scenario()) [s]
+  double dt_s = 0.0;
+  int substeps = 0;
+  std::string backend, engine;
+  std::size_t body_count = 0, joint_count = 0, spring_count = 0, body_segments = 0;
+  double body_mass_kg = 0.0;  ///< bones + soft muscles [kg]
+  double bone_mass_kg = 0.0;  ///< rigid segments [kg]
+  std::string muscles;        ///< muscles.representation
+  std::string body_posture, struck_side;
+  std::optional<std::int64_t> vtk_frames;  ///< output.vtk: frames in vtk/series.pvd
+};
+
+/// Soft leg muscles (body.soft_muscles).
+struct SoftFacts {
+  std::size_t bodies = 0, nodes = 0, tets = 0, anchors = 0;
+  double mass_kg = 0.0;
+  std::optional<double> min_volume_ratio;  ///< smallest J over the run (checked every step) [-]
+  double anchor_error_max_m = 0.0;         ///< largest anchor separation over the run [m]
+  double stable_substep_s = 0.0;
+  std::string stable_substep_body;
+  int substeps_needed = 0;
+};
+
+/// The energy audit: E - E0 - W_elements - W_constraints + D_springs + D_contacts over the run.
+struct EnergyFacts {
+  double error_max = 0.0;    ///< max |residual| / max(vehicle work, kinetic energy, 1 J) [-]
+  double error_max_J = 0.0;  ///< max |residual| [J]
+  std::string note;          ///< what the residual holds
+};
+
+/// Head: HIC and the head acceleration (present when the run has at least 16 steps).
+struct HeadFacts {
+  injury::HeadAssessment assessment;
+  std::optional<double> contact_share;  ///< share of the HIC15 window with the head on the vehicle [-]
+  std::string warning;                  ///< set when the HIC15 window is an impulsive spike, not a head impact
+  std::vector<double> t_s;              ///< every step [s]
+};
+
+struct ZoneFacts {
+  std::string name;
+  double peak_force_N = 0.0, peak_time_s = 0.0;
+  std::optional<double> first_contact_s;
+};
+
+/// The vehicle's contact with the pedestrian.
+struct VehicleFacts {
+  std::string type, status;
+  double speed_kmh = 0.0;
+  double first_contact_distance_m = 0.0;
+  std::optional<double> first_contact_time_s;
+  std::optional<std::string> first_contact_zone;
+  std::optional<double> head_impact_time_s;  ///< head contact time minus first contact time [s]
+  std::string head_impact_zone = "none";
+  std::optional<double> wad_head_m, head_impact_speed_mps;
+  std::optional<std::pair<double, double>> head_contact_point_V;  ///< x, z of the first head contact in V [m]
+  std::vector<ZoneFacts> zones;
+  double work_on_pedestrian_J = 0.0, stored_J = 0.0, hysteresis_J = 0.0, damping_J = 0.0, friction_J = 0.0;
+  std::int64_t depth_limited_count = 0;
+  double depth_limited_max_cut_m = 0.0;
+  struct Soft {
+    std::size_t soft_bodies = 0, surface_nodes = 0;
+    int bone_radius_pieces = 0;
+    double bone_cover_m = 0.0;
+    std::optional<double> first_contact_s;
+    std::optional<std::string> first_contact_body;
+    double peak_normal_force_N = 0.0, peak_time_s = 0.0;
+  };
+  std::optional<Soft> soft;  ///< node contact on the soft muscles
+  std::vector<double> profile_x_m, profile_z_m;  ///< the side profile in V (report)
+};
+
+/// One named bone section: its peak strain and loads over the run.
+struct SectionFacts {
+  std::string name;
+  double peak_strain = 0.0, peak_strain_t_s = 0.0, peak_strain_angle_deg = 0.0;
+  bool fracture = false;
+  double fracture_strain = 0.0;
+  double moment_peak_Nm = 0.0, moment_ratio = 0.0, shear_peak_N = 0.0;
+};
+
+struct BoneFacts {
+  std::vector<SectionFacts> sections;
+  bool fracture = false;
+  std::string fracture_strain_source;
+  std::string femur_section, tibia_section;  ///< the struck leg's headline sections ("" if absent)
+  std::optional<double> femur_force_peak_N, femur_moment_peak_Nm, tibia_force_peak_N, tibia_moment_peak_Nm;
+  std::optional<double> knee_bending_max_deg, knee_shear_max_m;
+};
+
+/// A kinematic snapshot: the segments' axes as line pieces in the x-z plane of the vehicle frame (y-z without
+/// a vehicle); NaN separates the pieces.
+struct Snapshot {
+  double t_s = 0.0;
+  std::vector<double> x_m, z_m;
+};
+
+/// Time histories at the output samples, for the report and `compare` (the CSV files hold all of them).
+struct RunTraces {
+  std::vector<double> t_s;
+  /// By name: "<landmark>_x", "<landmark>_z" (HC, T12, AC_R, AC_L, KR, KL, AR, AL; vehicle frame with a vehicle)
+  /// [m]; joint coordinates by name [deg | m]; "zone_<name>" [N]; "<section>_shear_N", "<section>_moment_Nm"
+  /// (resultants, struck side) [N, N·m]; "energy_kinetic", "energy_error" [J]; "soft_j_min" [-].
+  std::map<std::string, std::vector<double>> series;
+  std::vector<Snapshot> snapshots;
+};
+
+struct RunResult {
+  std::string scenario;          ///< the scenario's name
+  std::string scenario_file;     ///< the file it came from
+  std::string status;            ///< output::kNormal or output::kError
+  std::string reason;            ///< why it ended in error termination (empty otherwise)
+  bool ok() const { return reason.empty(); }
+
+  RunFacts run;
+  std::optional<SoftFacts> soft;
+  EnergyFacts energy;
+  std::optional<HeadFacts> head;
+  std::optional<VehicleFacts> vehicle;
+  BoneFacts bones;
+  std::vector<std::string> warnings;
+  RunTraces traces;
+};
+
+}  // namespace ped::scenarios

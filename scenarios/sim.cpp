@@ -1,0 +1,147 @@
+#include "scenarios/sim.h"
+
+#include <spdlog/spdlog.h>
+
+#include <filesystem>
+
+#include "bodies/load.h"
+#include "bodies/posture.h"
+#include "engine/core/error.h"
+#include "engine/core/units.h"
+#include "scenarios/placement.h"
+#include "vehicles/model.h"
+
+namespace ped::scenarios {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+/// Stage 1: the body model and its segment poses at t = 0 (the scenario's posture, mirrored for the struck side).
+std::vector<bodies::Pose> initial_poses(const Sim& sim, const bodies::BodyModel& model) {
+  const fs::path dir = fs::path(sim.data_dir) / "bodies" / sim.scenario.body.model;
+  const bodies::Posture posture = bodies::for_struck_side(
+      bodies::load_posture((dir / "postures" / (sim.scenario.body.posture + ".yaml")).string(), model), model, sim.side);
+  return bodies::solve_posture(model, posture);
+}
+
+/// Stage 2: the soft leg muscles' plan (issue 5), built in the posture of t = 0 with their mass taken out of the
+/// bones; the world's sub-step is raised so that every soft body is stable.
+void plan_soft_legs(Sim& sim, const bodies::BodyModel& model, const std::vector<bodies::Pose>& poses0,
+                    spdlog::logger& log) {
+  const Scenario& s = sim.scenario;
+  const double dt = sim.settings.dt;
+  const auto lib = bodies::soft::load_muscle_library((fs::path(sim.data_dir) / "bodies" / s.body.model / "muscles").string());
+  bodies::soft::MeshSettings mesh = lib.mesh;
+  if (s.body.muscle_mesh.elements_per_length) mesh.elements_per_length = *s.body.muscle_mesh.elements_per_length;
+  if (s.body.muscle_mesh.cross_section_cells) mesh.cross_section_cells = *s.body.muscle_mesh.cross_section_cells;
+  sim.soft_plan = bodies::soft::plan_soft_legs(lib, model, poses0, mesh);
+  const auto& plan = *sim.soft_plan;
+  const int need = plan.substeps(dt);
+  log.info("soft leg muscles: {} volumes, {} nodes, {} tetrahedra, {:.3f} kg ({} elements per length, {} cross-section "
+           "cells); stable sub-step {:.3g} s (set by {}), {} sub-step(s) needed at dt = {:g} s",
+           plan.legs.volumes.size(), plan.mass.nodes, plan.mass.tets, plan.mass.total, mesh.elements_per_length,
+           mesh.cross_section_cells, plan.h_stable, plan.h_stable_body, need, dt);
+  if (need > sim.settings.substeps) {
+    log.info("simulation.substeps raised from {} to {} for the soft bodies", sim.settings.substeps, need);
+    sim.settings.substeps = need;
+  }
+  sim.settings.bullet_deformable_world = true;
+}
+
+/// Stage 3: the world, its ground, the assembled body and the soft legs in it.
+void make_world(Sim& sim, const bodies::BodyModel& model, const std::vector<bodies::Pose>& poses0, spdlog::logger& log) {
+  const Scenario& s = sim.scenario;
+  sim.world = engine::make_world(sim.settings);
+  log.info("engine: {}", sim.world->describe());
+  engine::GroundDesc ground;
+  ground.material.friction = s.ground_friction;
+  sim.world->add_ground(ground);
+
+  bodies::AssemblyOptions ao;
+  ao.posture_hold = s.body.posture_hold;
+  ao.fix_pelvis = s.body.hip_fixed;
+  sim.body = bodies::assemble(*sim.world, sim.soft_plan ? sim.soft_plan->model : model, poses0, ao);
+  if (sim.soft_plan) sim.soft = bodies::soft::add_soft_legs(*sim.world, sim.body, *sim.soft_plan);
+  log.info("body {}: {} segments, {} joints, {} bone springs, mass {:.3f} kg (bones {:.3f} kg + soft muscles {:.3f} kg), "
+           "posture {} (struck side {})",
+           model.name, sim.body.model.segments.size(), sim.body.model.joints.size(), sim.body.model.springs.size(),
+           sim.body_mass_kg(), sim.body.model.total_mass(), sim.soft_mass_kg(), s.body.posture,
+           s.body.struck_right ? "right" : "left");
+  const int head_seg = sim.body.model.segment_index("head");
+  if (head_seg < 0) throw InputError(fmt::format("body model '{}': no segment named 'head' (needed for HIC)", model.name));
+  sim.head = sim.body.bodies[static_cast<std::size_t>(head_seg)];
+}
+
+/// Stage 4: the vehicle, placed so that first contact happens at vehicle.first_contact_time_s, with everything
+/// it can touch (placement.h). Returns the vehicle, to be added to the elements.
+std::unique_ptr<vehicles::Vehicle> make_vehicle(Sim& sim, spdlog::logger& log) {
+  const VehicleSpec& vs = *sim.scenario.vehicle;
+  const engine::World& world = *sim.world;
+  vehicles::VehicleModel vm = vehicles::load_vehicle(vehicles::vehicle_file(vs.type, sim.data_dir));
+  const engine::Vec3 pelvis = world.pose(sim.body.bodies[static_cast<std::size_t>(sim.body.model.root)]).position;
+  const double cover = sim.soft_plan ? sim.soft_plan->bone_cover : 0.0;
+  VehicleTargets targets = vehicle_targets(world, sim.body, sim.soft, cover);
+  const VehiclePlacement place = place_vehicle(vm, world, targets, pelvis, sim.scenario.body.struck_right,
+                                               vs.lateral_offset_m, vs.speed_mps, vs.first_contact_time_s);
+  vehicles::VehicleMotion motion;
+  motion.speed = vs.speed_mps;
+  if (vs.braking) {
+    motion.brake_start = vs.braking->start_s;
+    motion.deceleration = vs.braking->deceleration_mps2;
+  }
+  SimVehicle sv{nullptr, vs.type, vs.speed_mps, place.contact_distance, targets.soft_surface_nodes,
+                targets.bone_radius_pieces, cover};
+  if (!targets.soft.empty())
+    log.info("vehicle contact: {} rigid shapes ({} long-bone pieces at bone radius + {:g} mm cover), {} soft bodies "
+             "with {} surface nodes (node contact)",
+             targets.rigid.size(), targets.bone_radius_pieces, 1e3 * cover, targets.soft.size(), targets.soft_surface_nodes);
+  auto car = std::make_unique<vehicles::Vehicle>(std::move(vm), motion, place.X_WV0, std::move(targets.rigid),
+                                                 std::move(targets.soft));
+  car->add_to(*sim.world);
+  log.info("vehicle {} at {:.2f} km/h, first contact planned at t = {:.4f} s (front {:.4f} m from first touch)", vs.type,
+           units::to_kmh(vs.speed_mps), vs.first_contact_time_s, vs.speed_mps * vs.first_contact_time_s);
+  sv.vehicle = car.get();
+  sim.vehicle = sv;
+  return car;
+}
+
+/// Stage 5: the force elements, in the order they apply their loads: passive joints, tethers, vehicle.
+void make_elements(Sim& sim, spdlog::logger& log) {
+  auto passive = std::make_unique<bodies::PassiveJoints>(*sim.world, sim.body);
+  sim.passive = passive.get();
+  sim.elements.push_back(std::move(passive));
+  if (sim.soft_plan) {
+    const auto& plan = *sim.soft_plan;
+    auto tethers = std::make_unique<bodies::soft::TetherLoads>(
+        bodies::soft::make_tethers(*sim.world, sim.body, sim.soft, plan.tether_frequency_hz, plan.tether_damping_ratio),
+        sim.body, sim.soft);
+    log.info("soft leg muscles: {} anchors, {} confinement tethers ({:g} Hz, damping ratio {:g}; materials.yaml tether)",
+             sim.soft.anchors, tethers->tethers().links.size(), plan.tether_frequency_hz, plan.tether_damping_ratio);
+    sim.tethers = tethers.get();
+    sim.elements.push_back(std::move(tethers));
+  }
+  if (sim.scenario.vehicle) sim.elements.push_back(make_vehicle(sim, log));
+}
+
+}  // namespace
+
+std::unique_ptr<Sim> build_sim(const Scenario& s, const std::string& data_dir, spdlog::logger& log) {
+  auto sim = std::make_unique<Sim>();
+  sim->scenario = s;
+  sim->data_dir = data_dir;
+  sim->side = s.body.struck_right ? 'r' : 'l';
+  sim->settings.backend = s.simulation.backend;
+  sim->settings.dt = s.simulation.dt_s;
+  sim->settings.substeps = s.simulation.substeps;
+  sim->settings.solver_iterations = s.simulation.solver_iterations;
+
+  const bodies::BodyModel model = bodies::load_body_model((fs::path(data_dir) / "bodies" / s.body.model).string());
+  const std::vector<bodies::Pose> poses0 = initial_poses(*sim, model);
+  if (s.body.soft_muscles) plan_soft_legs(*sim, model, poses0, log);
+  make_world(*sim, model, poses0, log);
+  make_elements(*sim, log);
+  return sim;
+}
+
+}  // namespace ped::scenarios

@@ -1,0 +1,146 @@
+#include "scenarios/summary.h"
+
+#include <cmath>
+
+namespace ped::scenarios {
+
+namespace {
+
+using nlohmann::json;
+
+template <class T>
+json opt(const std::optional<T>& v) {
+  return v ? json(*v) : json();
+}
+json finite_or_null(double v) { return std::isfinite(v) ? json(v) : json(); }
+
+void put_run(const RunResult& r, json& sm) {
+  const RunFacts& f = r.run;
+  sm["simulated_time_s"] = f.simulated_time_s;
+  sm["steps"] = f.steps;
+  sm["engine_step_wall_s"] = f.engine_step_wall_s;
+  sm["dt_s"] = f.dt_s;
+  sm["substeps"] = f.substeps;
+  sm["backend"] = f.backend;
+  sm["engine"] = f.engine;
+  sm["body_count"] = f.body_count;
+  sm["joint_count"] = f.joint_count;
+  sm["spring_count"] = f.spring_count;
+  sm["body_segments"] = f.body_segments;
+  sm["body_mass_kg"] = f.body_mass_kg;
+  sm["soft_muscles"] = r.soft.has_value() && r.soft->bodies > 0;
+  if (f.vtk_frames) sm["vtk"] = {{"pvd", "vtk/series.pvd"}, {"frames", *f.vtk_frames}};
+  if (r.soft) {
+    const SoftFacts& s = *r.soft;
+    sm["soft_bodies"] = s.bodies;
+    sm["soft_nodes"] = s.nodes;
+    sm["soft_tets"] = s.tets;
+    sm["soft_anchors"] = s.anchors;
+    sm["soft_mass_kg"] = s.mass_kg;
+    sm["bone_mass_kg"] = f.bone_mass_kg;
+    sm["soft_min_volume_ratio"] = s.min_volume_ratio ? finite_or_null(*s.min_volume_ratio) : json();
+    sm["soft_anchor_error_max_m"] = s.anchor_error_max_m;
+    sm["soft_stable_substep_s"] = s.stable_substep_s;
+    sm["soft_stable_substep_body"] = s.stable_substep_body;
+    sm["soft_substeps_needed"] = s.substeps_needed;
+  }
+  sm["muscles"] = f.muscles;
+  sm["energy_error_max"] = r.energy.error_max;
+  sm["energy_error_max_J"] = r.energy.error_max_J;
+  sm["energy_error_note"] = r.energy.note;
+}
+
+void put_head(const HeadFacts& h, json& sm) {
+  const auto& a = h.assessment;
+  sm["hic15"] = a.hic15.value;
+  sm["hic15_t1_s"] = a.hic15.t1_s;
+  sm["hic15_t2_s"] = a.hic15.t2_s;
+  if (h.contact_share) sm["hic15_head_contact_share"] = *h.contact_share;
+  if (!h.warning.empty()) sm["hic15_warning"] = h.warning;
+  sm["hic36"] = a.hic36.value;
+  sm["hic36_t1_s"] = a.hic36.t1_s;
+  sm["hic36_t2_s"] = a.hic36.t2_s;
+  sm["head_acc_peak_g"] = a.peak_g.value;
+  sm["head_acc_peak_t_s"] = a.peak_g.t_s;
+  sm["head_a3ms_g"] = opt(a.a3ms_g);
+  sm["head_cfc"] = a.cfc_hz;
+  sm["risk_curve"] = a.risk_curve;
+  sm["risk_ais2plus"] = a.risk.ais2plus;
+  sm["risk_ais3plus"] = a.risk.ais3plus;
+  sm["risk_ais4plus"] = a.risk.ais4plus;
+}
+
+void put_vehicle(const VehicleFacts& v, json& sm) {
+  sm["first_contact_time_s"] = opt(v.first_contact_time_s);
+  sm["first_contact_zone"] = opt(v.first_contact_zone);
+  sm["head_impact_time_s"] = opt(v.head_impact_time_s);
+  sm["head_impact_zone"] = v.head_impact_zone;
+  sm["wad_head_m"] = opt(v.wad_head_m);
+  sm["head_impact_speed_mps"] = opt(v.head_impact_speed_mps);
+  json zones = json::object();
+  for (const auto& z : v.zones)
+    zones[z.name] = {{"peak_force_N", z.peak_force_N}, {"peak_time_s", z.peak_time_s}, {"first_contact_s", opt(z.first_contact_s)}};
+  sm["zones"] = zones;
+  sm["vehicle"] = {{"type", v.type}, {"speed_kmh", v.speed_kmh}, {"status", v.status},
+                   {"first_contact_distance_m", v.first_contact_distance_m}};
+  sm["contact_energy_J"] = {{"work_on_pedestrian", v.work_on_pedestrian_J}, {"stored", v.stored_J},
+                            {"hysteresis", v.hysteresis_J}, {"damping", v.damping_J}, {"friction", v.friction_J}};
+  sm["vehicle_contact_depth_limited"] = {{"count", v.depth_limited_count}, {"max_cut_m", v.depth_limited_max_cut_m}};
+  if (v.soft)
+    sm["vehicle_soft_contact"] = {{"soft_bodies", v.soft->soft_bodies},
+                                  {"surface_nodes", v.soft->surface_nodes},
+                                  {"bone_radius_pieces", v.soft->bone_radius_pieces},
+                                  {"bone_cover_m", v.soft->bone_cover_m},
+                                  {"first_contact_s", opt(v.soft->first_contact_s)},
+                                  {"first_contact_body", opt(v.soft->first_contact_body)},
+                                  {"peak_normal_force_N", v.soft->peak_normal_force_N},
+                                  {"peak_time_s", v.soft->peak_time_s}};
+}
+
+void put_bones(const BoneFacts& b, json& sm) {
+  json strain = json::object();
+  for (const auto& s : b.sections)
+    strain[s.name] = {{"value", s.peak_strain},          {"time_s", s.peak_strain_t_s},
+                      {"angle_deg", s.peak_strain_angle_deg},
+                      {"fracture", s.fracture},          {"threshold", s.fracture_strain},
+                      {"moment_peak_Nm", s.moment_peak_Nm}, {"moment_ratio", s.moment_ratio},
+                      {"shear_peak_N", s.shear_peak_N}};
+  sm["bone_strain_max"] = strain;
+  sm["bone_fracture"] = b.fracture;
+  sm["bone_fracture_strain_source"] = b.fracture_strain_source;
+  sm["femur_force_peak_N"] = opt(b.femur_force_peak_N);
+  sm["femur_moment_peak_Nm"] = opt(b.femur_moment_peak_Nm);
+  sm["tibia_force_peak_N"] = opt(b.tibia_force_peak_N);
+  sm["tibia_moment_peak_Nm"] = opt(b.tibia_moment_peak_Nm);
+  sm["femur_section"] = b.femur_section;
+  sm["tibia_section"] = b.tibia_section;
+  sm["knee_bending_max_deg"] = opt(b.knee_bending_max_deg);
+  sm["knee_shear_max_m"] = opt(b.knee_shear_max_m);
+}
+
+void flatten(const json& j, const std::string& prefix, json& out) {
+  for (const auto& [k, v] : j.items()) {
+    const std::string key = prefix.empty() ? k : prefix + "." + k;
+    if (v.is_object())
+      flatten(v, key, out);
+    else if (!v.is_array())
+      out[key] = v;
+  }
+}
+
+}  // namespace
+
+void put_summary(const RunResult& r, json& sm) {
+  put_run(r, sm);
+  if (r.head) put_head(*r.head, sm);
+  if (r.vehicle) put_vehicle(*r.vehicle, sm);
+  put_bones(r.bones, sm);
+}
+
+json summary_scalars(const json& summary) {
+  json out = json::object();
+  flatten(summary, "", out);
+  return out;
+}
+
+}  // namespace ped::scenarios
