@@ -1,11 +1,16 @@
 // The energy audit of a run (recorders.h energy_audit()).
 //
-// E = KE + PE + bone-spring and soft-body elastic energy + tether and vehicle-contact stored energy; inputs: the
-// work of the vehicle contact on the pedestrian and of the passive joint loads (elastic and damping, applied by
-// our code). Dissipation: vehicle contact (hysteresis, damping, friction: inside W_vehicle), passive joint damping
-// (inside W_joints), the joints' constraint reactions (hard limits, W_constraints), bone-spring damping
-// (D_springs), the engine's rigid contacts (D_contacts), the tethers' dampers. The residual holds what is not
-// reported (soft anchors, soft-rigid contacts) and the O(h) error of the held loads.
+// The pedimpact balance of the pedestrian (rigid segments and soft-body nodes):
+//   residual = E(t) - E(0) - sum_i W_i - W_constraints + D_springs + D_contacts
+// E = KE + PE + the engine's elastic energy (bone springs, soft-body strain); W_i is the work of force element i's
+// loads on the bodies (engine/api/force_element.h): the vehicle's zone contact, the passive joint laws, the
+// tethers (for them -(stored + dissipated): internal to the pedestrian). W_constraints is the work of the joints'
+// constraint reactions (hard limits), D_springs the bone springs' damping, D_contacts minus the work of the
+// engine's own contact impulses. Each element's stored and dissipated energy are reported beside its work (they
+// are inside it, not added again). The residual holds what is not reported (soft anchors, soft-rigid contacts,
+// the patellar ligaments) and the O(h) error of loads held over a step.
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -23,16 +28,17 @@ class EnergyAudit final : public Recorder {
       : joints_(sim.body.joints), contact_work0_(sim.world->contact_work()) {
     if (sim.body.pelvis_fix.valid()) joints_.push_back(sim.body.pelvis_fix);
     for (auto j : joints_) rel_prev_.push_back(relative_velocity(sim, j));
-    e0_ = kinetic(sim) + potential(sim) + elastic(sim) + vehicle(sim).stored;
+    e0_ = kinetic(sim) + potential(sim) + elastic(sim);
     scale_ = std::max(1.0, kinetic(sim));
+    for (const auto& e : sim.elements) elements_.push_back(e.get());
   }
   std::string name() const override { return "energy"; }
   std::string file() const override { return "timeseries.csv"; }
   std::vector<std::string> columns() const override {
-    std::vector<std::string> c;
-    for (const char* e : {"kinetic_J", "potential_J", "elastic_J", "contact_stored_J", "vehicle_work_J", "joint_work_J",
-                          "contact_dissipated_J", "spring_damping_J", "body_contact_dissipated_J",
-                          "joint_constraint_work_J", "error_J"})
+    std::vector<std::string> c{"energy_kinetic_J", "energy_potential_J", "energy_elastic_J"};
+    for (const auto* e : elements_)
+      for (const char* q : {"work", "stored", "dissipated"}) c.push_back(fmt::format("energy_{}_{}_J", e->name(), q));
+    for (const char* e : {"spring_damping_J", "body_contact_dissipated_J", "joint_constraint_work_J", "error_J"})
       c.push_back(std::string("energy_") + e);
     return c;
   }
@@ -56,32 +62,35 @@ class EnergyAudit final : public Recorder {
   }
   void on_sample(const Sim& sim, SampleFrame&, std::vector<double>& row) override {
     const double ke = kinetic(sim), pe = potential(sim), el = elastic(sim);
-    const engine::ElementEnergy ve = vehicle(sim);
-    const double stored = ve.stored, w_vehicle = ve.work, dissipated = ve.dissipated;
-    const double joint_work = sim.passive->energy().work;
+    row.insert(row.end(), {ke, pe, el});
+    double err = (ke + pe + el) - e0_;
+    scale_ = std::max(scale_, ke);
+    for (const auto* e : elements_) {
+      const engine::ElementEnergy en = e->energy();
+      row.insert(row.end(), {en.work, en.stored, en.dissipated});
+      err -= en.work;
+      scale_ = std::max(scale_, std::abs(en.work));
+    }
     const double spring_damping = sim.world->spring_damping_work();
-    const double body_contact = body_contact_;
-    const double tether_dissipated = sim.tethers ? sim.tethers->energy().dissipated : 0.0;
-    const double err = (ke + pe + el + stored) - e0_ - w_vehicle - joint_work - constraint_work_ + spring_damping +
-                       body_contact + tether_dissipated;
-    scale_ = std::max({scale_, std::abs(w_vehicle), ke});
+    err += -constraint_work_ + spring_damping + body_contact_;
     error_abs_ = std::max(error_abs_, std::abs(err));
-    for (double v : {ke, pe, el, stored, w_vehicle, joint_work, dissipated, spring_damping, body_contact,
-                     constraint_work_, err})
-      row.push_back(v);
+    row.insert(row.end(), {spring_damping, body_contact_, constraint_work_, err});
     kinetic_.push_back(ke);
     error_.push_back(err);
   }
   void finish(const Sim&, RunResult& r) override {
-    // Relative to the largest energy in play (vehicle work, kinetic energy, or 1 J), taken over the whole run.
+    // Relative to the largest energy in play (kinetic energy, any element's work, or 1 J), over the whole run.
     r.energy.error_max = error_abs_ / scale_;
     r.energy.error_max_J = error_abs_;
     r.energy.note =
-        "max over time of |E - E0 - W_vehicle - W_joints - W_constraints + D_springs + D_contacts + D_tethers| / max over "
-        "time of (vehicle work, kinetic energy, 1 J); W_constraints is the work of the joints' reported constraint "
-        "reactions (hard limits), D_contacts minus the work of the engine's rigid contact impulses (normal and friction); "
-        "the residual holds what is not reported (soft-body anchors and soft-rigid contacts) and the O(h) error of loads "
-        "held over a step";
+        "max over time of |E - E0 - sum of the force elements' work - W_constraints + D_springs + D_contacts| / max over "
+        "time of (kinetic energy, any element's work, 1 J); E = kinetic + potential + the engine's elastic energy (bone "
+        "springs, soft bodies); the elements are the vehicle contact, the passive joint laws and the soft muscles' "
+        "tethers (energy_<element>_work_J); W_constraints is the work of the joints' reported constraint reactions (hard "
+        "limits), D_contacts minus the work of the engine's rigid contact impulses (normal and friction); the residual "
+        "holds what is not reported (soft-body anchors, soft-rigid contacts, the patellar ligaments) and the O(h) error "
+        "of loads held over a step";
+    for (const auto* e : elements_) r.energy.elements.push_back({e->name(), e->energy()});
     r.traces.series["energy_kinetic"] = std::move(kinetic_);
     r.traces.series["energy_error"] = std::move(error_);
   }
@@ -111,13 +120,10 @@ class EnergyAudit final : public Recorder {
     return sim.world->potential_energy() + soft_sum(sim, &engine::World::soft_potential_energy);
   }
   static double elastic(const Sim& sim) {
-    return sim.world->spring_energy() + soft_sum(sim, &engine::World::soft_elastic_energy) +
-           (sim.tethers ? sim.tethers->energy().stored : 0.0);
-  }
-  static engine::ElementEnergy vehicle(const Sim& sim) {
-    return sim.vehicle ? sim.vehicle->vehicle->energy() : engine::ElementEnergy{};
+    return sim.world->spring_energy() + soft_sum(sim, &engine::World::soft_elastic_energy);
   }
 
+  std::vector<const engine::ForceElement*> elements_;
   std::vector<engine::JointId> joints_;
   std::vector<std::pair<Vec3, Vec3>> rel_prev_;
   double contact_work0_;

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/api/force_element.h"
 #include "injury/head.h"
 
 namespace ped::scenarios {
@@ -43,9 +44,14 @@ struct SoftFacts {
 
 /// The energy audit: E - E0 - W_elements - W_constraints + D_springs + D_contacts over the run.
 struct EnergyFacts {
-  double error_max = 0.0;    ///< max |residual| / max(vehicle work, kinetic energy, 1 J) [-]
+  double error_max = 0.0;    ///< max |residual| / max(kinetic energy, any element's work, 1 J) [-]
   double error_max_J = 0.0;  ///< max |residual| [J]
   std::string note;          ///< what the residual holds
+  struct Element {
+    std::string name;
+    engine::ElementEnergy energy;  ///< at the end of the run [J]
+  };
+  std::vector<Element> elements;  ///< every force element's account, in the order they apply
 };
 
 /// Head: HIC and the head acceleration (present when the run has at least 16 steps).

@@ -48,6 +48,10 @@ void put_run(const RunResult& r, json& sm) {
   sm["energy_error_max"] = r.energy.error_max;
   sm["energy_error_max_J"] = r.energy.error_max_J;
   sm["energy_error_note"] = r.energy.note;
+  json el = json::object();
+  for (const auto& e : r.energy.elements)
+    el[e.name] = {{"work", e.energy.work}, {"stored", e.energy.stored}, {"dissipated", e.energy.dissipated}};
+  sm["energy_elements_J"] = el;
 }
 
 void put_head(const HeadFacts& h, json& sm) {
