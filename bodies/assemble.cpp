@@ -345,6 +345,11 @@ void apply_passive_loads(en::World& world, const AssembledBody& body) {
 }
 
 void apply_passive_loads(en::World& world, const AssembledBody& body, const std::vector<std::vector<double>>& loads) {
+  apply_joint_loads(world, body, loads);
+  apply_ligaments(world, body);
+}
+
+void apply_joint_loads(en::World& world, const AssembledBody& body, const std::vector<std::vector<double>>& loads) {
   const BodyModel& m = body.model;
   for (std::size_t i = 0; i < m.joints.size(); ++i) {
     const JointMapping& map = body.mapping[i];
@@ -355,20 +360,38 @@ void apply_passive_loads(en::World& world, const AssembledBody& body, const std:
     }
     world.apply_joint_torque(body.joints[i], tau, f);
   }
-  for (const LinkSpring& l : m.links) {
-    const auto ba = body.bodies[static_cast<std::size_t>(l.a)], bb = body.bodies[static_cast<std::size_t>(l.b)];
-    const Segment& ga = m.segments[static_cast<std::size_t>(l.a)];
-    const Segment& gb = m.segments[static_cast<std::size_t>(l.b)];
-    const Vec3 pa = world.pose(ba).transform(l.on_a - ga.com), pb = world.pose(bb).transform(l.on_b - gb.com);
-    const Vec3 d = pb - pa;
-    const double len = d.norm();
-    if (len < 1e-12) continue;
-    const Vec3 u = d / len;
-    const double rate = (world.point_velocity(bb, pb) - world.point_velocity(ba, pa)).dot(u);
-    const double tension = l.stiffness * (len - l.rest_length) + l.damping * rate;
-    world.add_force(ba, tension * u, pa);
-    world.add_force(bb, -tension * u, pb);
+}
+
+LinkState link_state(const en::World& world, const AssembledBody& body, const LinkSpring& l) {
+  const BodyModel& m = body.model;
+  const auto ba = body.bodies[static_cast<std::size_t>(l.a)], bb = body.bodies[static_cast<std::size_t>(l.b)];
+  const Segment& ga = m.segments[static_cast<std::size_t>(l.a)];
+  const Segment& gb = m.segments[static_cast<std::size_t>(l.b)];
+  LinkState st;
+  st.pa = world.pose(ba).transform(l.on_a - ga.com);
+  st.pb = world.pose(bb).transform(l.on_b - gb.com);
+  const Vec3 d = st.pb - st.pa;
+  st.length = d.norm();
+  if (st.length < 1e-12) return st;
+  st.u = d / st.length;
+  st.rate = (world.point_velocity(bb, st.pb) - world.point_velocity(ba, st.pa)).dot(st.u);
+  return st;
+}
+
+std::vector<LigamentLoad> apply_ligaments(en::World& world, const AssembledBody& body) {
+  const BodyModel& m = body.model;
+  std::vector<LigamentLoad> out(m.links.size());
+  for (std::size_t i = 0; i < m.links.size(); ++i) {
+    const LinkSpring& l = m.links[i];
+    const LinkState st = link_state(world, body, l);
+    out[i].length = st.length;
+    if (st.length < 1e-12) continue;
+    const double tension = l.stiffness * (st.length - l.rest_length) + l.damping * st.rate;
+    out[i].tension = tension;
+    world.add_force(body.bodies[static_cast<std::size_t>(l.a)], tension * st.u, st.pa);
+    world.add_force(body.bodies[static_cast<std::size_t>(l.b)], -tension * st.u, st.pb);
   }
+  return out;
 }
 
 std::vector<Pose> segment_poses(const en::World& world, const AssembledBody& body) {

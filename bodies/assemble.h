@@ -96,6 +96,21 @@ void apply_passive_loads(engine::World& world, const AssembledBody& body);
 /// The same with the joint loads already computed by passive_joint_loads() for the current state (saves the
 /// joint-state query when the caller has it).
 void apply_passive_loads(engine::World& world, const AssembledBody& body, const std::vector<std::vector<double>>& loads);
+/// Its two parts: the generalised joint loads (passive laws and posture hold) ...
+void apply_joint_loads(engine::World& world, const AssembledBody& body, const std::vector<std::vector<double>>& loads);
+/// ... and the patellar ligaments (the model's link springs, tension T = k (L - L0) + c dL/dt along the line of
+/// the attachment points, pulling them together when positive). Returns T [N] and L [m] per link.
+struct LigamentLoad {
+  double tension = 0.0, length = 0.0;
+};
+std::vector<LigamentLoad> apply_ligaments(engine::World& world, const AssembledBody& body);
+
+/// A link spring's attachment points in W [m], length [m], unit vector a -> b and length rate [m/s] now.
+struct LinkState {
+  Vec3 pa = Vec3::Zero(), pb = Vec3::Zero(), u = Vec3::Zero();
+  double length = 0.0, rate = 0.0;
+};
+LinkState link_state(const engine::World& world, const AssembledBody& body, const LinkSpring& link);
 
 /// Conversions between the body-model Pose and the engine Pose (same meaning: X_outer_inner).
 engine::Pose to_engine_pose(const Pose& p);

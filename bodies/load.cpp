@@ -1,6 +1,7 @@
 #include "bodies/load.h"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
@@ -365,14 +366,14 @@ void read_joints(config::Document& doc, Specs& s) {
 
 // ---- bones.yaml --------------------------------------------------------------------------------------
 
-void read_bones(config::Document& doc, Specs& s) {
+void read_bones(config::Document& doc, const std::string& data_dir, Specs& s) {
   Value r = doc.root();
   Value bf = r["bone_data_file"];
   const std::string rel = bf.string("injury/bone.yaml");
   injury::BoneData data;
   bool have_data = false;
   try {
-    data = injury::load_bone_data(std::string(PED_DATA_DIR) + "/" + rel);
+    data = injury::load_bone_data(data_dir + "/" + rel);
     have_data = true;
   } catch (const InputError& e) {
     bf.error(fmt::format("cannot read the bone data file: {}", e.what()));
@@ -875,7 +876,7 @@ BodyModel parse_body_model(const BodyModelSources& src, const std::vector<std::s
   Specs s;
   read_body(body, s);
   read_joints(joints, s);
-  read_bones(bones, s);
+  read_bones(bones, src.data_dir, s);
   std::string messages;
   for (config::Document* d : {&body, &joints, &bones}) {
     try {
@@ -893,6 +894,7 @@ BodyModel load_body_model(const std::string& dir, const std::vector<std::string>
   src.name_body = dir + "/body.yaml";
   src.name_joints = dir + "/joints.yaml";
   src.name_bones = dir + "/bones.yaml";
+  src.data_dir = (std::filesystem::path(dir) / ".." / "..").lexically_normal().string();
   src.body = read_file(src.name_body);
   src.joints = read_file(src.name_joints);
   src.bones = read_file(src.name_bones);

@@ -14,6 +14,9 @@ namespace ped::bodies {
 struct BodyModelSources {
   std::string body, joints, bones;
   std::string name_body = "body.yaml", name_joints = "joints.yaml", name_bones = "bones.yaml";
+  /// The data directory that bones.yaml's bone_data_file is relative to (load_body_model(): two levels above the
+  /// model directory, data/bodies/<model>/ -> data/).
+  std::string data_dir = PED_DATA_DIR;
 };
 
 /// Loads <dir>/body.yaml, <dir>/joints.yaml and <dir>/bones.yaml. Overrides "file:key.path=value", e.g.

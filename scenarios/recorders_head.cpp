@@ -63,7 +63,7 @@ injury::HeadAssessment Head::assess(const Sim& sim) const {
   injury::HeadOptions opt;
   const double fs_hz = 1.0 / sim.settings.dt;
   opt.cfc_hz = fs_hz >= opt.filter.min_rate_ratio * 1000.0 * (1.0 - 1e-9) ? 1000.0 : 0.0;
-  const auto curves = injury::load_head_risk_curves();
+  const auto curves = injury::load_head_risk_curves(sim.data_dir + "/injury/head_risk.yaml");
   return injury::assess_head(in, opt, curves.front());
 }
 

@@ -71,7 +71,7 @@ class Sections final : public Recorder {
 /// Peak strain (beam theory, injury/bone.h) and loads of every named section against the tolerances of
 /// data/injury (the fracture strain, the bone's bending tolerance).
 void Sections::strain(const Sim& sim, RunResult& r) const {
-  const injury::InjuryTolerances tol = injury::load_tolerances();
+  const injury::InjuryTolerances tol = injury::load_tolerances(sim.data_dir + "/injury/tolerances.yaml");
   r.bones.fracture_strain_source = tol.fracture_strain_source;
   for (std::size_t i = 0; i < sim.body.model.sections.size() && !r.traces.t_s.empty(); ++i) {
     const auto& sec = sim.body.model.sections[i];

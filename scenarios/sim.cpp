@@ -106,11 +106,12 @@ std::unique_ptr<vehicles::Vehicle> make_vehicle(Sim& sim, spdlog::logger& log) {
   return car;
 }
 
-/// Stage 5: the force elements, in the order they apply their loads: passive joints, tethers, vehicle.
+/// Stage 5: the force elements, in the order they apply their loads: passive joints, ligaments, tethers, vehicle.
 void make_elements(Sim& sim, spdlog::logger& log) {
   auto passive = std::make_unique<bodies::PassiveJoints>(*sim.world, sim.body);
   sim.passive = passive.get();
   sim.elements.push_back(std::move(passive));
+  sim.elements.push_back(std::make_unique<bodies::Ligaments>(sim.body));
   if (sim.soft_plan) {
     const auto& plan = *sim.soft_plan;
     auto tethers = std::make_unique<bodies::soft::TetherLoads>(

@@ -61,7 +61,7 @@ struct Sim {
   std::optional<SimVehicle> vehicle;
   bodies::PassiveJoints* passive = nullptr;      ///< owned by elements
   bodies::soft::TetherLoads* tethers = nullptr;  ///< owned by elements; null without soft muscles
-  /// Applied in this order every step (passive joints, tethers, vehicle).
+  /// Applied in this order every step (passive joints, ligaments, tethers, vehicle).
   std::vector<std::unique_ptr<engine::ForceElement>> elements;
   Controller controller;  ///< empty: no actuator
   Controls controls;

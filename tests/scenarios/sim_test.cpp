@@ -19,14 +19,14 @@ std::vector<std::string> names(const Sim& s) {
 }
 }  // namespace
 
-TEST(BuildSim, RigidImpactHasPassiveJointsAndTheVehicleInThatOrder) {
+TEST(BuildSim, RigidImpactHasPassiveJointsLigamentsAndTheVehicleInThatOrder) {
   auto s = test::sim("tb024/fcr-40kmh.yaml", {"body.soft_muscles=false", "simulation.backend=ode"});
-  EXPECT_EQ(names(*s), (std::vector<std::string>{"passive_joints", "vehicle"}));
+  EXPECT_EQ(names(*s), (std::vector<std::string>{"passive_joints", "ligaments", "vehicle"}));
   ASSERT_TRUE(s->vehicle.has_value());
   EXPECT_EQ(s->vehicle->type, "fcr");
   EXPECT_NEAR(s->vehicle->speed_mps, 40.0 / 3.6, 1e-12);
   EXPECT_EQ(s->passive, s->elements[0].get());
-  EXPECT_EQ(s->vehicle->vehicle, s->elements[1].get());
+  EXPECT_EQ(s->vehicle->vehicle, s->elements[2].get());
   EXPECT_EQ(s->tethers, nullptr);
   EXPECT_TRUE(s->soft.ids.empty());
   EXPECT_EQ(s->world->body_desc(s->head).name, "AM50/head");
@@ -45,14 +45,14 @@ TEST(BuildSim, RigidImpactHasPassiveJointsAndTheVehicleInThatOrder) {
 
 TEST(BuildSim, NoVehicleMeansNoVehicleElement) {
   auto s = test::sim("standing.yaml", {"body.soft_muscles=false", "simulation.backend=ode"});
-  EXPECT_EQ(names(*s), (std::vector<std::string>{"passive_joints"}));
+  EXPECT_EQ(names(*s), (std::vector<std::string>{"passive_joints", "ligaments"}));
   EXPECT_FALSE(s->vehicle.has_value());
   EXPECT_EQ(s->sample_every(), 10);  // 1 kHz output at dt = 1e-4 s
 }
 
 TEST(BuildSim, SoftLegsAddTheTethersAndRaiseTheSubSteps) {
   auto s = test::sim("paper-fcr-20kmh.yaml", {});
-  EXPECT_EQ(names(*s), (std::vector<std::string>{"passive_joints", "tethers", "vehicle"}));
+  EXPECT_EQ(names(*s), (std::vector<std::string>{"passive_joints", "ligaments", "tethers", "vehicle"}));
   ASSERT_TRUE(s->soft_plan.has_value());
   EXPECT_EQ(s->soft.ids.size(), 20u);
   EXPECT_GE(s->settings.substeps, s->soft_plan->substeps(s->settings.dt));

@@ -1,0 +1,107 @@
+// The run loop's stages (scenarios/run.h run_sim, run_scenario without a directory): the controller slot before
+// the force elements every step, an element of the caller's in the energy audit, the health checks every step
+// whatever the output rate, and a run that writes nothing when it has no directory.
+#include "scenarios/run.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "tests/scenarios/sim_fixture.h"
+#include "tests/test_tmpdir.h"
+
+using ::testing::HasSubstr;
+using namespace ped::scenarios;
+namespace en = ped::engine;
+
+namespace {
+
+/// A constant push on one body, with its exact work (force x displacement of the COM over each step).
+class Push final : public en::ForceElement {
+ public:
+  Push(en::BodyId b, en::Vec3 f, std::vector<std::string>* calls) : body_(b), f_(f), calls_(calls) {}
+  std::string name() const override { return "push"; }
+  void apply(en::World& w) override {
+    calls_->push_back("apply");
+    x0_ = w.pose(body_).position;
+    w.add_force_at_com(body_, f_);
+  }
+  void settle(const en::World& w) override { work_ += f_.dot(w.pose(body_).position - x0_); }
+  en::ElementEnergy energy() const override { return {work_, 0.0, 0.0}; }
+
+ private:
+  en::BodyId body_;
+  en::Vec3 f_, x0_ = en::Vec3::Zero();
+  std::vector<std::string>* calls_;
+  double work_ = 0.0;
+};
+
+}  // namespace
+
+TEST(RunSim, TheControllerRunsEveryStepBeforeTheForceElements) {
+  auto sim = test::sim("standing.yaml", {"body.soft_muscles=false", "simulation.backend=ode", "simulation.duration_s=0.01"});
+  std::vector<std::string> calls;
+  std::vector<double> times;
+  sim->controller = [&](const en::World& w, const ped::bodies::AssembledBody& b, Controls& u) {
+    calls.push_back("control");
+    times.push_back(w.time());
+    EXPECT_EQ(&b, &sim->body);
+    u.excitation.assign(1, 0.5);
+  };
+  sim->elements.insert(sim->elements.begin(), std::make_unique<Push>(sim->body.bodies[0], en::Vec3(0, 20.0, 0), &calls));
+  const RunResult r = run_sim(*sim, nullptr, {}, test::quiet_log());
+  ASSERT_TRUE(r.ok()) << r.reason;
+  ASSERT_EQ(times.size(), 100u);  // 0.01 s at 1e-4 s
+  EXPECT_EQ(times.front(), 0.0);
+  EXPECT_NEAR(times.back(), 0.0099, 1e-12);
+  for (std::size_t i = 0; i + 1 < calls.size(); i += 2) {
+    EXPECT_EQ(calls[i], "control");
+    EXPECT_EQ(calls[i + 1], "apply");
+  }
+  // The caller's element is in the energy audit like the others, by its name, with its work.
+  ASSERT_EQ(r.energy.elements.size(), 3u);
+  EXPECT_EQ(r.energy.elements[0].name, "push");
+  EXPECT_GT(r.energy.elements[0].energy.work, 0.0);
+  EXPECT_EQ(r.energy.elements[1].name, "passive_joints");
+  EXPECT_EQ(r.energy.elements[2].name, "ligaments");
+}
+
+TEST(RunScenario, WithoutADirectoryItWritesNothingAndReturnsEverything) {
+  const ped::test::TempDir tmp;
+  const auto cwd = std::filesystem::current_path();
+  std::filesystem::current_path(tmp.path());
+  const RunResult r = run_scenario(test::scenario("tb024/fcr-40kmh.yaml", {"body.soft_muscles=false", "simulation.duration_s=0.02"}),
+                                   nullptr);
+  std::filesystem::current_path(cwd);
+  EXPECT_TRUE(std::filesystem::is_empty(tmp.path()));
+  ASSERT_TRUE(r.ok()) << r.reason;
+  EXPECT_EQ(r.status, "normal termination");
+  EXPECT_EQ(r.run.steps, 200);
+  EXPECT_EQ(r.traces.t_s.size(), 201u);  // 10 kHz output, both ends
+  ASSERT_TRUE(r.head.has_value());
+  EXPECT_EQ(r.head->t_s.size(), 200u);  // the head at every step
+  ASSERT_TRUE(r.vehicle.has_value());
+  ASSERT_TRUE(r.vehicle->first_contact_time_s.has_value());
+  EXPECT_NEAR(*r.vehicle->first_contact_time_s, 0.005, 2e-4);
+  EXPECT_EQ(r.vehicle->first_contact_zone, "bumper");
+  EXPECT_EQ(r.traces.series.at("HC_x").size(), 201u);
+  EXPECT_GT(r.bones.sections.size(), 4u);
+}
+
+// An inverted soft element stops the run at the step it happens, whatever the output rate: the SUV at 50 km/h
+// with the library's 12/3 muscle mesh inverts the struck leg's lateral gastrocnemius at about 15 ms (a known
+// defect of the soft volumes, issue 13); the runs at 10 kHz and at 1 kHz output stop at the same time.
+TEST(RunScenario, AnInvertedElementStopsTheRunAtItsStepWhateverTheOutputRate) {
+  std::vector<std::string> reasons;
+  for (const char* rate : {"output.sample_rate_hz=10000", "output.sample_rate_hz=1000"}) {
+    const RunResult r = run_scenario(
+        test::scenario("tb024/suv-50kmh.yaml", {"body.soft_muscles=true", "simulation.duration_s=0.04", rate}), nullptr);
+    EXPECT_FALSE(r.ok()) << rate;
+    EXPECT_EQ(r.status, "error termination");
+    EXPECT_THAT(r.reason, HasSubstr("inverted at t = ")) << r.reason;
+    reasons.push_back(r.reason);
+  }
+  ASSERT_EQ(reasons.size(), 2u);
+  EXPECT_EQ(reasons[0], reasons[1]);
+}
