@@ -2,6 +2,7 @@
 //                  [-o DIR] [-j N] [--set key.path=value ...] [--no-report]
 // One scenario run once per muscle model or variant, in parallel, each into DIR/NAME/; then comparison.json and
 // comparison.html in DIR (scenarios/compare.h).
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <thread>
@@ -35,8 +36,10 @@ int compare(const CompareArgs& a) {
   opt.run.report = !a.no_report;
   opt.run.on_sample = [](double) { return !interrupted(); };
   catch_signals();
-  std::printf("pedimpact compare %s: %zu runs, %d at a time, into %s\n", name.c_str(), variants.size(), opt.jobs,
-              opt.out_dir.c_str());
+  // run_compare() never runs more at a time than there are runs.
+  const int at_a_time = std::min(opt.jobs, static_cast<int>(variants.size()));
+  std::printf("pedimpact compare %s: %zu run%s, %d at a time, into %s\n", name.c_str(), variants.size(),
+              variants.size() == 1 ? "" : "s", at_a_time, opt.out_dir.c_str());
   std::fflush(stdout);
   const auto runs = scenarios::run_compare(list, variants, opt);
   std::filesystem::create_directories(opt.out_dir);

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <set>
@@ -30,7 +31,8 @@ std::vector<std::string> split(const std::string& s, char sep) {
   return out;
 }
 
-/// A name that is one plain folder name: letters, digits, '_', '-', '.', '+', not "." or "..".
+/// A name that is one plain folder name: letters, digits, '_', '-', '.', '+', not "." or "..", and not one of the
+/// comparison's own files.
 void check_name(const std::string& name, const std::string& what) {
   if (name.empty()) throw InputError(fmt::format("{}: the variant name is empty (write NAME:key=value)", what));
   const bool plain = std::all_of(name.begin(), name.end(), [](char c) {
@@ -39,6 +41,12 @@ void check_name(const std::string& name, const std::string& what) {
   if (!plain || name == "." || name == "..")
     throw InputError(fmt::format("{}: the variant name '{}' must be a plain folder name (letters, digits, '_', '-', '.', "
                                  "'+'; no path separator)",
+                                 what, name));
+  // DIR/comparison.json and DIR/comparison.html (and their ".part" while written) are the comparison's own files:
+  // a run folder of that name would make them impossible to write after every run has finished.
+  if (name.rfind("comparison.", 0) == 0)
+    throw InputError(fmt::format("{}: the variant name '{}' is taken by the comparison's own files (comparison.json, "
+                                 "comparison.html)",
                                  what, name));
 }
 
@@ -111,6 +119,12 @@ std::vector<Scenario> load_variants(const std::string& scenario_file, const std:
 
 namespace {
 
+/// Why a run could not run, from the exception it ended with.
+std::string failure(const std::exception& e) {
+  std::string why = dynamic_cast<const InputError*>(&e) ? "bad input: " : "internal error: ";
+  return why += e.what();
+}
+
 /// One variant's run, into dir/NAME when a directory is given.
 CompareRun run_one(const Scenario& s, const CompareVariant& v, const CompareOptions& opt) {
   CompareRun r;
@@ -126,16 +140,22 @@ CompareRun run_one(const Scenario& s, const CompareVariant& v, const CompareOpti
       out.summary()["scenario"] = s.resolved_yaml;
       out.summary()["variant"] = {{"name", v.name}, {"overrides", v.overrides}};
       out.log().info("compare variant {}: overrides {}", v.name, fmt::join(v.overrides, " "));
-      r.result = run_scenario(s, &out, opt.run);
+      try {
+        r.result = run_scenario(s, &out, opt.run);
+      } catch (const std::exception& e) {
+        // The run's own summary.json and run.log say why (not only "aborted"), as the comparison does.
+        try {
+          if (!out.finished()) out.finish_error(failure(e));
+        } catch (const std::exception&) {  // keep the run's own error; the provisional summary stands
+        }
+        throw;
+      }
       r.summary = out.summary();
     }
     r.summary["status"] = r.result->status;
     r.summary["reason"] = r.result->reason;
-  } catch (const InputError& e) {
-    r.error = std::string("bad input: ") + e.what();
-    r.summary = {{"status", output::kError}, {"reason", r.error}};
-  } catch (const std::exception& e) {  // one run's internal error does not take the others down
-    r.error = std::string("internal error: ") + e.what();
+  } catch (const std::exception& e) {  // one run's bad input or internal error does not take the others down
+    r.error = failure(e);
     r.summary = {{"status", output::kError}, {"reason", r.error}};
   }
   return r;

@@ -88,8 +88,13 @@ TEST(Pedimpact, HelpListsEverySubcommand) {
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("Usage: pedimpact [OPTIONS] SUBCOMMAND\n"));
   EXPECT_THAT(r.out, HasSubstr("\nSubcommands:\n"));
-  for (const char* sub : {"run", "injury", "muscle", "sweep", "validate", "reproduce"})
+  for (const char* sub : {"run", "compare", "injury", "muscle", "sweep", "validate", "reproduce"})
     EXPECT_THAT(r.out, HasSubstr(std::string("\n  ") + sub + " ")) << sub;
+  {  // compare is no longer reserved
+    const std::size_t at = r.out.find("\n  compare ");
+    ASSERT_NE(at, std::string::npos);
+    EXPECT_THAT(r.out.substr(at + 1, r.out.find('\n', at + 1) - at - 1), ::testing::Not(HasSubstr("[not in this version yet]")));
+  }
   for (const char* sub : {"sweep", "validate", "reproduce"}) {  // each line says the command is reserved
     const std::size_t at = r.out.find(std::string("\n  ") + sub + " ");
     ASSERT_NE(at, std::string::npos) << sub;
@@ -209,6 +214,118 @@ TEST(Pedimpact, ReservedCommandsSaySoAndExitWith2) {
     EXPECT_EQ(r.out, "");
     EXPECT_TRUE(is_empty_dir(cwd));
   }
+}
+
+// ---- pedimpact compare (scenarios/compare.h) ----------------------------------------------------------------
+
+const std::string kPaper = kSource + "/scenarios/paper-fcr-20kmh.yaml";
+
+TEST(Pedimpact, CompareUnavailableModelIsOneLineAndWritesNothing) {
+  const ped::test::TempDir tmp;
+  const std::string cwd = workdir(tmp), out = tmp / "cmp";
+  const std::string msg = "pedimpact compare: error: --models: 1d not available in this version (available: passive)\n";
+  Result r = pedimpact(tmp, cwd, {"compare", kPaper, "--models", "1d", "-o", out});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, msg);
+  EXPECT_EQ(r.out, "");
+  EXPECT_FALSE(fs::exists(out));
+  r = pedimpact(tmp, cwd, {"compare", kPaper, "--models", "1d"});  // the default folder would be results/compare-...
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, msg);
+  EXPECT_EQ(r.out, "");
+  EXPECT_TRUE(is_empty_dir(cwd)) << "no results/ folder";
+}
+
+TEST(Pedimpact, CompareBadVariantExits2BeforeAnythingIsWritten) {
+  const ped::test::TempDir tmp;
+  const std::string cwd = workdir(tmp), out = tmp / "cmp";
+  Result r = pedimpact(tmp, cwd,
+                       {"compare", kPaper, "--set", "body.soft_muscles=false", "--variant", "good:vehicle.speed_kmh=30",
+                        "--variant", "bad:vehicle.sped_kmh=40", "-o", out});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, "pedimpact compare: error: variant 'bad': 1 problem in " + kPaper +
+                       ":\n  --set vehicle.sped_kmh=40: vehicle.sped_kmh: unknown key\n");
+  EXPECT_EQ(r.out, "");
+  EXPECT_FALSE(fs::exists(out)) << "not even the good variant's folder";
+  EXPECT_TRUE(is_empty_dir(cwd));
+  // A name with a path separator would put its folder outside DIR (here tmp/x).
+  r = pedimpact(tmp, cwd, {"compare", kPaper, "--variant", "../x:body.soft_muscles=false", "-o", out});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, "pedimpact compare: error: --variant '../x:body.soft_muscles=false': the variant name '../x' must be "
+                   "a plain folder name (letters, digits, '_', '-', '.', '+'; no path separator)\n");
+  EXPECT_EQ(r.out, "");
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_FALSE(fs::exists(tmp / "x"));
+  EXPECT_TRUE(is_empty_dir(cwd));
+}
+
+TEST(Pedimpact, CompareTwoEnginesWritesTheComparisonAndEachRunsFolder) {
+  const ped::test::TempDir tmp;
+  const std::string cwd = workdir(tmp), out = tmp / "cmp";
+  const Result r = pedimpact(tmp, cwd,
+                             {"compare", kPaper, "--set", "simulation.duration_s=0.02", "--set", "body.soft_muscles=false",
+                              "--variant", "a:simulation.backend=ode", "--variant", "b:simulation.backend=bullet", "-o",
+                              out, "-j", "2", "--no-report"});
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  const std::string pad(15, ' ');  // the names are printed in 16 columns
+  EXPECT_EQ(r.out, "pedimpact compare paper-fcr-20kmh: 2 runs, 2 at a time, into " + out + "\n"
+                   "  a" + pad + " normal termination\n"
+                   "  b" + pad + " normal termination\n"
+                   "pedimpact compare paper-fcr-20kmh: 2 of 2 runs in normal termination; " + out + "/comparison.html\n");
+  for (const char* f : {"comparison.json", "comparison.html", "a/summary.json", "b/summary.json"})
+    EXPECT_TRUE(fs::exists(out + "/" + f)) << f;
+  EXPECT_FALSE(fs::exists(out + "/a/report.html")) << "--no-report";
+  const nlohmann::json c = read_json(out + "/comparison.json");
+  EXPECT_EQ(c["scenario"], "paper-fcr-20kmh");
+  ASSERT_EQ(c["models"].size(), 2u) << c.dump(1);
+  EXPECT_EQ(c["models"]["a"]["backend"], "ode");
+  EXPECT_EQ(c["models"]["b"]["backend"], "bullet");
+  for (const char* v : {"a", "b"}) {
+    EXPECT_EQ(c["models"][v]["status"], "normal termination") << v;
+    EXPECT_EQ(c["models"][v]["steps"], 200) << v;
+    EXPECT_EQ(read_json(out + "/" + v + "/summary.json")["status"], "normal termination") << v;
+  }
+  EXPECT_TRUE(is_empty_dir(cwd)) << "with -o nothing goes to the working directory";
+}
+
+TEST(Pedimpact, CompareWithAFailingVariantExits1AndSaysWhy) {
+  const ped::test::TempDir tmp;
+  const std::string cwd = workdir(tmp), out = tmp / "cmp";
+  const Result r = pedimpact(tmp, cwd,
+                             {"compare", kPaper, "--set", "simulation.duration_s=0.02", "--set", "body.soft_muscles=false",
+                              "--variant", "ok:vehicle.lateral_offset_m=0", "--variant", "miss:vehicle.lateral_offset_m=1.9",
+                              "-o", out, "-j", "2", "--no-report"});
+  EXPECT_EQ(r.code, 1) << r.out << r.err;
+  EXPECT_THAT(r.out, HasSubstr(std::string("\n  ok") + std::string(14, ' ') + " normal termination\n"));
+  EXPECT_THAT(r.out, HasSubstr(std::string("\n  miss") + std::string(12, ' ') +
+                               " error termination: bad input: vehicle 'fcr': it does not reach the pedestrian"));
+  EXPECT_THAT(r.out, HasSubstr("\npedimpact compare paper-fcr-20kmh: 1 of 2 runs in normal termination; " + out +
+                               "/comparison.html\n"));
+  const nlohmann::json c = read_json(out + "/comparison.json");
+  EXPECT_EQ(c["models"]["ok"]["status"], "normal termination");
+  EXPECT_EQ(c["models"]["miss"]["status"], "error termination");
+  EXPECT_TRUE(fs::exists(out + "/comparison.html"));
+}
+
+// --models passive alone, without -o: one run into results/compare-<scenario name>/ of the working directory.
+TEST(Pedimpact, ComparePassiveModelIntoTheDefaultFolder) {
+  const ped::test::TempDir tmp;
+  const std::string cwd = workdir(tmp);
+  const Result r = pedimpact(tmp, cwd,
+                             {"compare", kPaper, "--models", "passive", "--set", "simulation.duration_s=0.02", "--set",
+                              "body.soft_muscles=false", "-j", "8", "--no-report"});
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  const std::string dir = "results/compare-paper-fcr-20kmh";
+  EXPECT_EQ(r.out, "pedimpact compare paper-fcr-20kmh: 1 run, 1 at a time, into " + dir + "\n"
+                   "  passive          normal termination\n"
+                   "pedimpact compare paper-fcr-20kmh: 1 of 1 runs in normal termination; " + dir + "/comparison.html\n");
+  const nlohmann::json c = read_json(cwd + "/" + dir + "/comparison.json");
+  ASSERT_EQ(c["models"].size(), 1u) << c.dump(1);
+  EXPECT_EQ(c["models"]["passive"]["status"], "normal termination");
+  EXPECT_EQ(c["models"]["passive"]["muscles"], "passive");
+  EXPECT_EQ(read_json(cwd + "/" + dir + "/passive/summary.json")["variant"]["overrides"],
+            nlohmann::json::array({"muscles.representation=passive"}));
+  EXPECT_TRUE(fs::exists(cwd + "/" + dir + "/comparison.html"));
 }
 
 }  // namespace

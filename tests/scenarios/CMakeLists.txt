@@ -3,6 +3,7 @@ if(NOT TARGET ped_scenarios)
 endif()
 ped_add_test(NAME scenarios_scenario_test SOURCES scenario_test.cpp LIBS ped::scenarios LABELS unit)
 ped_add_test(NAME scenarios_report_test SOURCES report_test.cpp LIBS ped::scenarios nlohmann_json::nlohmann_json LABELS unit)
+ped_add_test(NAME scenarios_compare_test SOURCES compare_test.cpp LIBS ped::scenarios spdlog::spdlog nlohmann_json::nlohmann_json LABELS unit)
 ped_add_test(NAME scenarios_vtk_test SOURCES vtk_test.cpp LIBS ped::scenarios LABELS unit)
 target_compile_definitions(scenarios_vtk_test PRIVATE PED_CHECK_VTK_PY="${CMAKE_CURRENT_SOURCE_DIR}/check_vtk.py")
 ped_add_test(NAME scenarios_run_test SOURCES run_test.cpp LIBS ped::scenarios nlohmann_json::nlohmann_json LABELS validation
@@ -10,3 +11,4 @@ ped_add_test(NAME scenarios_run_test SOURCES run_test.cpp LIBS ped::scenarios nl
 ped_add_test(NAME scenarios_placement_test SOURCES placement_test.cpp LIBS ped::scenarios spdlog::spdlog LABELS unit)
 ped_add_test(NAME scenarios_sim_test SOURCES sim_test.cpp LIBS ped::scenarios spdlog::spdlog LABELS unit)
 ped_add_test(NAME scenarios_recorder_test SOURCES recorder_test.cpp LIBS ped::scenarios spdlog::spdlog LABELS unit)
+ped_add_test(NAME scenarios_run_loop_test SOURCES run_loop_test.cpp LIBS ped::scenarios spdlog::spdlog LABELS unit)

@@ -5,19 +5,16 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <unistd.h>
 
-#include <array>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <memory>
 
 #include "engine/core/error.h"
+#include "tests/scenarios/chromium.h"
+#include "tests/test_tmpdir.h"
 
 using ::testing::HasSubstr;
-namespace fs = std::filesystem;
 using namespace ped::scenarios;
 
 namespace {
@@ -45,15 +42,6 @@ Report sample_report() {
   return r;
 }
 
-std::string run(const std::string& cmd) {
-  std::array<char, 4096> buf{};
-  std::string out;
-  std::unique_ptr<FILE, int (*)(FILE*)> p(popen(cmd.c_str(), "r"), pclose);
-  if (!p) return out;
-  while (std::fgets(buf.data(), buf.size(), p.get())) out += buf.data();
-  return out;
-}
-
 }  // namespace
 
 TEST(Report, DecimateKeepsPeaksAndBoundsSize) {
@@ -68,21 +56,20 @@ TEST(Report, DecimateKeepsPeaksAndBoundsSize) {
 }
 
 TEST(Report, PageIsSelfContainedAndEscapesText) {
-  const auto dir = fs::temp_directory_path() / ("ped_report_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  const std::string page = (dir / "report.html").string();
+  const ped::test::TempDir tmp;
+  const std::string page = tmp / "report.html";
   write_report(sample_report(), page);
   std::ifstream in(page);
   const std::string html((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_THAT(html, HasSubstr("FCR 40 km/h &lt;passive&gt;"));
   EXPECT_THAT(html, HasSubstr("Chart"));          // the library is inlined
   EXPECT_THAT(html, ::testing::Not(HasSubstr("src=\"http")));  // nothing loaded from the network
-  fs::remove_all(dir);
 }
 
 TEST(Report, MissingChartJsNamesThePackage) {
+  const ped::test::TempDir tmp;
   try {
-    write_report(sample_report(), "/tmp/x.html", "/nonexistent/chart.min.js");
+    write_report(sample_report(), tmp / "x.html", "/nonexistent/chart.min.js");
     FAIL();
   } catch (const ped::InputError& e) {
     EXPECT_THAT(e.what(), HasSubstr("install the Debian package libjs-chart.js"));
@@ -90,23 +77,14 @@ TEST(Report, MissingChartJsNamesThePackage) {
 }
 
 TEST(Report, RendersInHeadlessChromiumWithDataInEveryPlot) {
-  ASSERT_TRUE(fs::exists("/usr/bin/chromium")) << "Debian's chromium is needed (apps/quickstart.sh installs it)";
-  const auto dir = fs::temp_directory_path() / ("ped_report_chr_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  const std::string page = (dir / "report.html").string();
+  if (!ped::test::have_chromium()) GTEST_SKIP() << ped::test::kNoChromium;
+  const ped::test::TempDir tmp;
+  const std::string page = tmp / "report.html";
   write_report(sample_report(), page);
-  const std::string cmd =
-      "timeout 120 /usr/bin/chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run "
-      "--disable-background-networking --disable-component-update --disable-sync --user-data-dir=" +
-      (dir / "profile").string() + " --virtual-time-budget=5000 --dump-dom file://" + page + " 2>/dev/null";
-  const std::string dom = run(cmd);
-  const auto a = dom.find("<pre id=\"ped-status\" hidden=\"\">");
-  ASSERT_NE(a, std::string::npos) << "no render status in the page's DOM";
-  const auto b = dom.find("</pre>", a);
-  const std::string body = dom.substr(a + 31, b - a - 31);
-  const auto status = nlohmann::json::parse(body);
+  const auto r = ped::test::render_in_chromium(page, tmp / "profile");
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  const auto& status = r.status;
   EXPECT_TRUE(status["errors"].empty()) << status.dump();
   ASSERT_EQ(status["charts"].size(), 3u) << status.dump();
   for (const auto& c : status["charts"]) EXPECT_GT(c["points"].get<int>(), 0) << c.dump();
-  fs::remove_all(dir);
 }
