@@ -48,18 +48,20 @@ void add_run_command(CLI::App& app, Registry& reg) {
     for (const auto& s : list) {
       const std::filesystem::path base = std::filesystem::path(args->out_dir.empty() ? "results" : args->out_dir);
       const std::string dir = (many || args->out_dir.empty()) ? (base / s.name).string() : args->out_dir;
-      output::RunDirectory out(dir, "run");
-      out.summary()["scenario_file"] = s.source;
-      out.summary()["scenario"] = s.resolved_yaml;
-      out.log().info("scenario {} ({}), overrides: {}", s.name, s.source, fmt::join(args->overrides, " "));
       output::Progress progress(s.simulation.duration_s, "pedimpact run " + s.name);
-      scenarios::RunOptions opt;
-      opt.report = !args->no_report;
-      opt.on_sample = [&progress](double t) {
-        progress.update(t);
-        return !interrupted();
-      };
-      const bool ok = scenarios::run_scenario(s, &out, opt).ok();
+      const std::string reason = output::run_in_directory(dir, "run", [&](output::RunDirectory& out) {
+        out.summary()["scenario_file"] = s.source;
+        out.summary()["scenario"] = s.resolved_yaml;
+        out.log().info("scenario {} ({}), overrides: {}", s.name, s.source, fmt::join(args->overrides, " "));
+        scenarios::RunOptions opt;
+        opt.report = !args->no_report;
+        opt.on_sample = [&progress](double t) {
+          progress.update(t);
+          return !interrupted();
+        };
+        return scenarios::run_scenario(s, &out, opt).reason;
+      });
+      const bool ok = reason.empty();
       progress.done();
       failed += ok ? 0 : 1;
       std::printf("pedimpact run %s: %s; results in %s\n", s.name.c_str(), ok ? "normal termination" : "error termination",

@@ -537,55 +537,56 @@ InjuryRun run_injury(const InjuryJob& job) {
   // ---- outputs ----
   InjuryRun run;
   run.dir = job.out_dir.empty() ? default_injury_dir(job.input) : job.out_dir;
-  output::RunDirectory dir(run.dir, "injury");
-  dir.log().info("input {} ({})", rec.source, rec.mme ? "ISO-MME" : "CSV");
-  for (const auto& w : warnings) dir.log().warn("{}", w);
-  for (const auto& l : report) dir.log().info("{}", l);
-  auto& sum = dir.summary();
-  sum["input"] = rec.source;
-  nlohmann::json headline;
-  for (const char* k : {"hic15", "hic15_t1_s", "hic15_t2_s", "hic36", "hic36_t1_s", "hic36_t2_s", "head_acc_peak_g",
-                        "head_a3ms_g", "risk_ais2plus", "risk_ais3plus", "risk_ais4plus", "risk_curve", "cfc", "samples",
-                        "sample_rate_hz"})
-    if (res.contains(k)) headline[k] = res[k];
-  for (const auto& a : bone_results) {
-    headline[a.bone + "_max_principal_strain"] = a.peak_strain;
-    headline[a.bone + "_moment_peak_Nm"] = a.peak_moment_nm;
-    headline[a.bone + "_fracture"] = a.fracture;
-  }
-  sum["results"] = headline;
-  if (!warnings.empty()) sum["warnings"] = warnings;
-  dir.checkpoint();
-
-  output::write_json_atomic(dir.path("injury.json"), res);
   std::vector<std::string> files{"injury.json"};
-  if (head) {
-    std::vector<std::string> names{"t_s"};
-    std::vector<std::vector<double>> data{rec.mme ? common_time({rec.get(head_names[0])}, rec.source) : rec.t_s};
-    if (head->filtered_mps2.size() == 3) {
-      names.insert(names.end(), {"head_acc_x_mps2", "head_acc_y_mps2", "head_acc_z_mps2"});
-    } else {
-      names.push_back("head_acc_input_res_mps2");
+  output::run_in_directory(run.dir, "injury", [&](output::RunDirectory& dir) {
+    dir.log().info("input {} ({})", rec.source, rec.mme ? "ISO-MME" : "CSV");
+    for (const auto& w : warnings) dir.log().warn("{}", w);
+    for (const auto& l : report) dir.log().info("{}", l);
+    auto& sum = dir.summary();
+    sum["input"] = rec.source;
+    nlohmann::json headline;
+    for (const char* k : {"hic15", "hic15_t1_s", "hic15_t2_s", "hic36", "hic36_t1_s", "hic36_t2_s", "head_acc_peak_g",
+                          "head_a3ms_g", "risk_ais2plus", "risk_ais3plus", "risk_ais4plus", "risk_curve", "cfc", "samples",
+                          "sample_rate_hz"})
+      if (res.contains(k)) headline[k] = res[k];
+    for (const auto& a : bone_results) {
+      headline[a.bone + "_max_principal_strain"] = a.peak_strain;
+      headline[a.bone + "_moment_peak_Nm"] = a.peak_moment_nm;
+      headline[a.bone + "_fracture"] = a.fracture;
     }
-    for (const auto& c : head->filtered_mps2) data.push_back(c);
-    names.push_back("head_acc_res_g");
-    data.push_back(head->resultant_g);
-    csv::write(dir.path("filtered.csv"), names, data);
-    files.push_back("filtered.csv");
-  }
-  if (!bone_results.empty() && !bone_loads.empty()) {
-    std::vector<std::string> names{"t_s"};
-    for (const auto& a : bone_results)
-      for (const char* q : {"N_N", "My_Nm", "Mz_Nm", "T_Nm", "M_res_Nm", "max_principal_strain"})
-        names.push_back(a.bone + "_" + q);
-    if (names.size() == bone_loads.size() + 1) {
-      std::vector<std::vector<double>> data{bone_t};
-      data.insert(data.end(), bone_loads.begin(), bone_loads.end());
-      csv::write(dir.path("bone.csv"), names, data);
-      files.push_back("bone.csv");
+    sum["results"] = headline;
+    if (!warnings.empty()) sum["warnings"] = warnings;
+    dir.checkpoint();
+
+    output::write_json_atomic(dir.path("injury.json"), res);
+    if (head) {
+      std::vector<std::string> names{"t_s"};
+      std::vector<std::vector<double>> data{rec.mme ? common_time({rec.get(head_names[0])}, rec.source) : rec.t_s};
+      if (head->filtered_mps2.size() == 3) {
+        names.insert(names.end(), {"head_acc_x_mps2", "head_acc_y_mps2", "head_acc_z_mps2"});
+      } else {
+        names.push_back("head_acc_input_res_mps2");
+      }
+      for (const auto& c : head->filtered_mps2) data.push_back(c);
+      names.push_back("head_acc_res_g");
+      data.push_back(head->resultant_g);
+      csv::write(dir.path("filtered.csv"), names, data);
+      files.push_back("filtered.csv");
     }
-  }
-  dir.finish_normal();
+    if (!bone_results.empty() && !bone_loads.empty()) {
+      std::vector<std::string> names{"t_s"};
+      for (const auto& a : bone_results)
+        for (const char* q : {"N_N", "My_Nm", "Mz_Nm", "T_Nm", "M_res_Nm", "max_principal_strain"})
+          names.push_back(a.bone + "_" + q);
+      if (names.size() == bone_loads.size() + 1) {
+        std::vector<std::vector<double>> data{bone_t};
+        data.insert(data.end(), bone_loads.begin(), bone_loads.end());
+        csv::write(dir.path("bone.csv"), names, data);
+        files.push_back("bone.csv");
+      }
+    }
+    return std::string();  // normal termination
+  });
   files.insert(files.end(), {"summary.json", "run.log"});
   std::string flist;
   for (const auto& f : files) flist += (flist.empty() ? "" : ", ") + f;

@@ -313,11 +313,34 @@ RigSpec load_rig(const std::string& file, const std::vector<std::string>& overri
 
 std::string default_output_dir(const RigSpec& spec) { return "results/muscle-" + spec.name; }
 
-RigResult run_rig(const RigSpec& s, const std::string& out_dir) {
+namespace {
+
+/// force_length.csv and the summary keys of a force-length sweep.
+void write_force_length(const RigSpec& s, const RigResult& r, output::RunDirectory& rd) {
+  std::vector<std::vector<double>> cols(5);
+  for (const auto& row : r.force_length) {
+    cols[0].push_back(row.l_ce_rel);
+    cols[1].push_back(row.q);
+    cols[2].push_back(row.f_active_rel);
+    cols[3].push_back(row.f_passive_rel);
+    cols[4].push_back(row.f_total_rel);
+  }
+  csv::write(rd.path("force_length.csv"), {"l_ce_rel", "q", "f_active_rel", "f_passive_rel", "f_total_rel"},
+             cols);
+  auto best = std::max_element(r.force_length.begin(), r.force_length.end(),
+                               [](const auto& a, const auto& b) { return a.f_active_rel < b.f_active_rel; });
+  auto& j = rd.summary();
+  j["activation_level"] = s.activation_level;
+  j["f_active_rel_peak"] = best->f_active_rel;
+  j["l_ce_rel_at_active_peak"] = best->l_ce_rel;
+  j["q_peak"] = r.q_peak;
+  j["points"] = r.force_length.size();
+}
+
+/// The rig's run, into `rd` when given (the directory's lifecycle is run_rig()'s).
+RigResult run_rig_in(const RigSpec& s, output::RunDirectory* rd) {
   RigResult r;
-  std::unique_ptr<output::RunDirectory> rd;
-  if (!out_dir.empty()) {
-    rd = std::make_unique<output::RunDirectory>(out_dir, "muscle");
+  if (rd) {
     std::ofstream(rd->path("rig.yaml")) << s.resolved_yaml << "\n";
     auto& j = rd->summary();
     j["rig"] = to_string(s.kind);
@@ -333,27 +356,7 @@ RigResult run_rig(const RigSpec& s, const std::string& out_dir) {
   if (s.kind == RigKind::force_length) {
     run_force_length(s, r);
     r.status = output::kNormal;
-    if (rd) {
-      std::vector<std::vector<double>> cols(5);
-      for (const auto& row : r.force_length) {
-        cols[0].push_back(row.l_ce_rel);
-        cols[1].push_back(row.q);
-        cols[2].push_back(row.f_active_rel);
-        cols[3].push_back(row.f_passive_rel);
-        cols[4].push_back(row.f_total_rel);
-      }
-      csv::write(rd->path("force_length.csv"), {"l_ce_rel", "q", "f_active_rel", "f_passive_rel", "f_total_rel"},
-                 cols);
-      auto best = std::max_element(r.force_length.begin(), r.force_length.end(),
-                                   [](const auto& a, const auto& b) { return a.f_active_rel < b.f_active_rel; });
-      auto& j = rd->summary();
-      j["activation_level"] = s.activation_level;
-      j["f_active_rel_peak"] = best->f_active_rel;
-      j["l_ce_rel_at_active_peak"] = best->l_ce_rel;
-      j["q_peak"] = r.q_peak;
-      j["points"] = r.force_length.size();
-      rd->finish_normal();
-    }
+    if (rd) write_force_length(s, r, *rd);
     return r;
   }
 
@@ -465,8 +468,19 @@ RigResult run_rig(const RigSpec& s, const std::string& out_dir) {
     j["physics_steps"] = r.stats.physics_steps;
     j["cvode_steps"] = r.stats.cvode_steps;
     j["rhs_evaluations"] = r.stats.rhs_evaluations;
-    if (r.status == output::kNormal) rd->finish_normal(); else rd->finish_error(r.error);
   }
+  return r;
+}
+
+}  // namespace
+
+RigResult run_rig(const RigSpec& s, const std::string& out_dir) {
+  if (out_dir.empty()) return run_rig_in(s, nullptr);
+  RigResult r;
+  output::run_in_directory(out_dir, "muscle", [&](output::RunDirectory& rd) {
+    r = run_rig_in(s, &rd);
+    return r.status == output::kNormal ? std::string() : r.error;
+  });
   return r;
 }
 

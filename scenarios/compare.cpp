@@ -135,22 +135,15 @@ CompareRun run_one(const Scenario& s, const CompareVariant& v, const CompareOpti
       put_summary(*r.result, r.summary);
     } else {
       r.dir = (fs::path(opt.out_dir) / v.name).string();
-      output::RunDirectory out(r.dir, "run");
-      out.summary()["scenario_file"] = s.source;
-      out.summary()["scenario"] = s.resolved_yaml;
-      out.summary()["variant"] = {{"name", v.name}, {"overrides", v.overrides}};
-      out.log().info("compare variant {}: overrides {}", v.name, fmt::join(v.overrides, " "));
-      try {
+      output::run_in_directory(r.dir, "run", [&](output::RunDirectory& out) {
+        out.summary()["scenario_file"] = s.source;
+        out.summary()["scenario"] = s.resolved_yaml;
+        out.summary()["variant"] = {{"name", v.name}, {"overrides", v.overrides}};
+        out.log().info("compare variant {}: overrides {}", v.name, fmt::join(v.overrides, " "));
         r.result = run_scenario(s, &out, opt.run);
-      } catch (const std::exception& e) {
-        // The run's own summary.json and run.log say why (not only "aborted"), as the comparison does.
-        try {
-          if (!out.finished()) out.finish_error(failure(e));
-        } catch (const std::exception&) {  // keep the run's own error; the provisional summary stands
-        }
-        throw;
-      }
-      r.summary = out.summary();
+        r.summary = out.summary();
+        return r.result->reason;
+      });
     }
     r.summary["status"] = r.result->status;
     r.summary["reason"] = r.result->reason;

@@ -113,14 +113,12 @@ void put_facts(const Sim& sim, const Health& health, RunResult& r) {
   r.soft = sf;
 }
 
-/// summary.json and report.html from the result, then the directory's final status.
+/// summary.json's result keys and report.html, from the result (the directory's lifecycle finishes it:
+/// output::run_in_directory()).
 void write_files(const RunResult& r, output::RunDirectory& out, const RunOptions& opt) {
   put_summary(r, out.summary());
+  out.checkpoint();
   if (opt.report && !r.traces.t_s.empty()) write_report(run_report(r), out.path("report.html"));
-  if (r.ok())
-    out.finish_normal();
-  else
-    out.finish_error(r.reason);
 }
 
 }  // namespace

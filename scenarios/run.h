@@ -31,8 +31,8 @@ struct RunOptions {
 };
 
 /// Runs `s`. With `out`, writes trajectories.csv, joints.csv, timeseries.csv (and vtk/ with output.vtk) as the
-/// run goes, then summary.json and report.html from the result, and finishes the directory; without, writes
-/// nothing. A numerical failure (non-finite state, inverted soft element) ends the run in "error termination":
+/// run goes, then the result's keys in summary.json and report.html; the caller finishes the directory with the
+/// result's reason (output::run_in_directory() does it). Without `out`, writes nothing. A numerical failure (non-finite state, inverted soft element) ends the run in "error termination":
 /// the result's reason says why, and every file written so far is kept. Bad input found while building the
 /// model throws ped::InputError before anything is simulated.
 RunResult run_scenario(const Scenario& s, output::RunDirectory* out, const RunOptions& opt = {});

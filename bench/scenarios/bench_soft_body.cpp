@@ -44,7 +44,9 @@ int main(int argc, char** argv) {
     opt.report = false;
     const auto w0 = std::chrono::steady_clock::now();
     const std::clock_t c0 = std::clock();
-    const bool ok = ped::scenarios::run_scenario(s, &out, opt).ok();
+    const auto result = ped::scenarios::run_scenario(s, &out, opt);
+    const bool ok = result.ok();
+    if (ok) out.finish_normal(); else out.finish_error(result.reason);
     const double cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
     const auto& sm = out.summary();

@@ -111,6 +111,28 @@ void RunDirectory::finish_error(const std::string& reason) {
   finished_ = true;
 }
 
+std::string run_in_directory(const std::string& dir, const std::string& command,
+                             const std::function<std::string(RunDirectory&)>& body) {
+  RunDirectory out(dir, command);
+  std::string reason;
+  try {
+    reason = body(out);
+  } catch (const NumericalError& e) {
+    reason = e.what();
+  } catch (const InputError& e) {
+    out.finish_error(std::string("bad input: ") + e.what());
+    throw;
+  } catch (const std::exception& e) {
+    out.finish_error(std::string("internal error: ") + e.what());
+    throw;
+  }
+  if (reason.empty())
+    out.finish_normal();
+  else
+    out.finish_error(reason);
+  return reason;
+}
+
 // ---- progress ------------------------------------------------------------------------------------------
 
 Progress::Progress(double t_end_s, std::string label)

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -60,6 +61,15 @@ class RunDirectory {
   std::chrono::steady_clock::time_point start_;
   bool finished_ = false;
 };
+
+/// The life of one run directory, the same for every command that writes one (run, compare, muscle, injury):
+/// opens `dir` (its provisional summary says "error termination" / incomplete), lets `body` fill it, then
+/// finishes it: normal termination when `body` returns "", error termination with the reason it returns, or with
+/// the message of a NumericalError it throws. Bad input found on the way (InputError) and internal errors are
+/// written as the reason ("bad input: ...", "internal error: ...") and rethrown for the command to report.
+/// Returns the reason ("" for normal termination).
+std::string run_in_directory(const std::string& dir, const std::string& command,
+                             const std::function<std::string(RunDirectory&)>& body);
 
 /// A progress line on stderr (simulated time, wall time, ETA), shown only when stderr is a terminal.
 class Progress {

@@ -70,3 +70,42 @@ TEST(RunDirectory, UncreatableDirectoryIsAnInputError) {
   { std::ofstream(f) << "x"; }
   EXPECT_THROW(ped::output::RunDirectory(f + "/sub", "run"), ped::InputError);
 }
+
+// One lifecycle for every command's run directory: normal termination for an empty reason, error termination
+// with the reason returned or with a NumericalError's message, and bad input / internal errors written as the
+// reason and passed on to the command.
+TEST(RunInDirectory, FinishesTheDirectoryFromWhatTheBodyDid) {
+  const ped::test::TempDir tmp;
+  const auto status = [&](const std::string& d) { return read_json(d + "/summary.json"); };
+  const std::string a = tmp / "a", b = tmp / "b", c = tmp / "c", d = tmp / "d", e = tmp / "e";
+  EXPECT_EQ(ped::output::run_in_directory(a, "run", [](ped::output::RunDirectory& o) {
+              o.summary()["x"] = 1;
+              return std::string();
+            }),
+            "");
+  EXPECT_EQ(status(a)["status"], "normal termination");
+  EXPECT_EQ(status(a)["x"], 1);
+  EXPECT_EQ(ped::output::run_in_directory(b, "run", [](ped::output::RunDirectory&) { return std::string("stopped"); }),
+            "stopped");
+  EXPECT_EQ(status(b)["status"], "error termination");
+  EXPECT_EQ(status(b)["reason"], "stopped");
+  EXPECT_EQ(ped::output::run_in_directory(c, "run",
+                                          [](ped::output::RunDirectory&) -> std::string {
+                                            throw ped::NumericalError("the solution is no longer finite");
+                                          }),
+            "the solution is no longer finite");
+  EXPECT_EQ(status(c)["reason"], "the solution is no longer finite");
+  EXPECT_THROW(ped::output::run_in_directory(d, "run",
+                                             [](ped::output::RunDirectory&) -> std::string {
+                                               throw ped::InputError("vehicle 'fcr': it does not reach the pedestrian");
+                                             }),
+               ped::InputError);
+  EXPECT_EQ(status(d)["status"], "error termination");
+  EXPECT_EQ(status(d)["reason"], "bad input: vehicle 'fcr': it does not reach the pedestrian");
+  EXPECT_THROW(ped::output::run_in_directory(e, "run",
+                                             [](ped::output::RunDirectory&) -> std::string {
+                                               throw std::logic_error("recorder 'x' wrote 2 values");
+                                             }),
+               std::logic_error);
+  EXPECT_EQ(status(e)["reason"], "internal error: recorder 'x' wrote 2 values");
+}

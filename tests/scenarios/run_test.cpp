@@ -38,13 +38,12 @@ Ran run(const std::string& file, const std::vector<std::string>& set, const std:
   r.dir = fs::temp_directory_path() / fmt::format("ped_run_{}_{}", tag, ::getpid());
   fs::remove_all(r.dir);
   const Scenario s = load_scenario(std::string(PED_SOURCE_DIR) + "/scenarios/" + file, set);
-  {
-    ped::output::RunDirectory out(r.dir.string(), "run");
-    RunOptions opt;
-    opt.report = false;
-    opt.on_sample = std::move(on_sample);
-    r.ok = run_scenario(s, &out, opt).ok();
-  }
+  r.ok = ped::output::run_in_directory(r.dir.string(), "run", [&](ped::output::RunDirectory& out) {
+           RunOptions opt;
+           opt.report = false;
+           opt.on_sample = std::move(on_sample);
+           return run_scenario(s, &out, opt).reason;
+         }).empty();
   r.summary = read_json(r.dir / "summary.json");
   return r;
 }
