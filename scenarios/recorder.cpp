@@ -27,7 +27,7 @@ const bodies::JointState& SampleFrame::joints() {
 }
 
 engine::Pose SampleFrame::vehicle_frame() const {
-  return sim_->vehicle ? sim_->vehicle->vehicle->frame() : engine::Pose{};
+  return sim_->vehicle ? sim_->vehicle->vehicle->frame_now(*sim_->world) : engine::Pose{};
 }
 
 void Recorders::open(const std::string& dir) {

@@ -29,7 +29,7 @@ class SampleFrame {
   const std::vector<bodies::Pose>& poses();
   /// Joint coordinates and rates.
   const bodies::JointState& joints();
-  /// The vehicle frame V in W now (identity without a vehicle).
+  /// The vehicle frame V in W at t (identity without a vehicle).
   engine::Pose vehicle_frame() const;
 
  private:

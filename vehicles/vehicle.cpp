@@ -53,6 +53,11 @@ BodyId Vehicle::add_to(engine::World& world) {
   return body_;
 }
 
+Pose Vehicle::frame_now(const engine::World& world) const {
+  if (!model().dynamics || !body_.valid()) return vehicle_pose(X_WV0_, motion_state(motion_, world.time()).travel);
+  return world.pose(body_) * Pose::from(-model().dynamics->com);
+}
+
 Kinematics Vehicle::vehicle_kinematics(const engine::World& world) const {
   const auto s = world.body_state(body_);
   Kinematics k;

@@ -59,8 +59,12 @@ class Vehicle final : public engine::ForceElement {
   const VehicleMotion& motion() const { return motion_; }
   /// State of the motion law at the time of the last before_step().
   const VehicleState& state() const { return state_; }
-  /// Pose of the vehicle frame V in W at the last before_step() (prescribed or, when dynamic, the body's).
+  /// Pose of the vehicle frame V in W at the last before_step() (prescribed or, when dynamic, the body's): the
+  /// frame the contact was computed in.
   const engine::Pose& frame() const { return X_WV_; }
+  /// Pose of the vehicle frame V in W at world.time() (after a step: the frame at its end, where the
+  /// pedestrian's outputs in the vehicle frame belong).
+  engine::Pose frame_now(const engine::World& world) const;
   const VehicleContact& contact() const { return contact_; }
 
  private:

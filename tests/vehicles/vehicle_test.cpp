@@ -55,6 +55,9 @@ TEST_P(VehicleWorld, KinematicVehicleFollowsTheMotionLaw) {
   const double travel = motion_state(car.motion(), w->time()).travel;  // 10*0.02 + 10*0.03 - 4*0.03^2
   EXPECT_NEAR(travel, 0.2 + 0.3 - 4.0 * 0.0009, 1e-12);
   EXPECT_NEAR(w->pose(id).position.x(), 2.0 - travel, 1e-6);
+  // The frame now (after the step) is the law's at w->time(); frame() is the one the last contact was computed in.
+  EXPECT_NEAR(car.frame_now(*w).position.x(), 2.0 - travel, 1e-12);
+  EXPECT_NEAR(car.frame().position.x(), 2.0 - motion_state(car.motion(), w->time() - 1e-4).travel, 1e-12);
   EXPECT_NEAR(w->pose(id).position.z(), 0.0, 1e-9);
   EXPECT_NEAR(car.state().speed, 10.0 - 8.0 * (w->time() - 1e-4 - 0.02), 1e-6);
 }
