@@ -66,6 +66,7 @@ void check_count(const Recorder& r, std::size_t wrote, std::size_t declared) {
 }  // namespace
 
 void Recorders::on_sample(const Sim& sim, double t_s) {
+  t_.push_back(t_s);
   SampleFrame frame(sim, t_s);
   for (auto& f : files_) {
     row_.assign(1, t_s);
@@ -86,6 +87,7 @@ void Recorders::on_sample(const Sim& sim, double t_s) {
 void Recorders::finish(const Sim& sim, RunResult& result) {
   for (auto& f : files_)
     if (f.writer) f.writer->close();
+  result.traces.t_s = t_;
   for (const auto& r : list_) r->finish(sim, result);
 }
 

@@ -62,7 +62,8 @@ class Recorders {
   void on_step(const Sim& sim);
   /// Throws std::logic_error naming the recorder when it wrote a number of values other than it declared.
   void on_sample(const Sim& sim, double t_s);
-  /// Closes the files and lets every recorder fill its part of `result`.
+  /// Closes the files, puts the sample times into result.traces.t_s and lets every recorder fill its part of
+  /// `result` (in the order they were added: a recorder may read what an earlier one put there).
   void finish(const Sim& sim, RunResult& result);
   const std::vector<std::unique_ptr<Recorder>>& list() const { return list_; }
 
@@ -78,6 +79,7 @@ class Recorders {
   std::vector<File> files_;
   std::vector<Recorder*> fileless_;
   std::vector<double> row_;
+  std::vector<double> t_;  ///< the sample times [s]
 };
 
 }  // namespace ped::scenarios

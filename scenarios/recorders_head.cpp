@@ -114,7 +114,14 @@ void Head::finish(const Sim& sim, RunResult& r) {
     hf.contact_share = share;
     const std::string at_limit = neck_at_limit(sim, r, h);
     const double window = h.hic15.t2_s - h.hic15.t1_s;
-    if (h.hic15.value > 0.0 && (share == 0.0 || window < 1.0e-3)) {
+    const bool never = std::find(contact_.begin(), contact_.end(), 1) == contact_.end();
+    if (h.hic15.value > 0.0 && never) {
+      hf.warning = fmt::format(
+          "the head did not touch the vehicle in this run (it ends at {:.1f} ms): HIC15 = {:.1f} over {:.2f}-{:.2f} ms "
+          "is not a head-impact value",
+          1e3 * t_.back(), h.hic15.value, 1e3 * h.hic15.t1_s, 1e3 * h.hic15.t2_s);
+      r.warnings.push_back(hf.warning);
+    } else if (h.hic15.value > 0.0 && (share == 0.0 || window < 1.0e-3)) {
       hf.warning = fmt::format(
           "the HIC15 window ({:.2f}-{:.2f} ms, {:.2f} ms long, head on the vehicle in {:.0f} % of it) is an impulsive "
           "spike of the head acceleration ({:.0f} g), not a head-impact pulse{}",

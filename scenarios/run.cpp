@@ -45,11 +45,10 @@ struct Health {
   }
 };
 
-/// One output sample: the recorders, the sample time, the caller's callback (false: interrupted).
-bool sample(Sim& sim, Recorders& rec, RunResult& r, const RunOptions& opt) {
+/// One output sample: the recorders, then the caller's callback (false: interrupted).
+bool sample(Sim& sim, Recorders& rec, const RunOptions& opt) {
   const double t = sim.world->time();
   rec.on_sample(sim, t);
-  r.traces.t_s.push_back(t);
   return !opt.on_sample || opt.on_sample(t);
 }
 
@@ -59,7 +58,7 @@ std::string step_loop(Sim& sim, Recorders& rec, RunResult& r, const RunOptions& 
   engine::World& world = *sim.world;
   try {
     health.check(sim);
-    sample(sim, rec, r, {});  // t = 0 (the callback is for progress, from the first step on)
+    sample(sim, rec, {});  // t = 0 (the callback is for progress, from the first step on)
     for (std::int64_t step = 1; step <= n_steps; ++step) {
       if (sim.controller) sim.controller(world, sim.body, sim.controls);
       for (auto& e : sim.elements) e->apply(world);
@@ -69,7 +68,7 @@ std::string step_loop(Sim& sim, Recorders& rec, RunResult& r, const RunOptions& 
       for (auto& e : sim.elements) e->settle(world);
       health.check(sim);
       rec.on_step(sim);
-      if (step % every == 0 && !sample(sim, rec, r, opt))
+      if (step % every == 0 && !sample(sim, rec, opt))
         return fmt::format("interrupted by a signal at t = {:.6f} s", world.time());
     }
   } catch (const NumericalError& e) {

@@ -8,6 +8,10 @@ ped_add_test(NAME scenarios_vtk_test SOURCES vtk_test.cpp LIBS ped::scenarios LA
 target_compile_definitions(scenarios_vtk_test PRIVATE PED_CHECK_VTK_PY="${CMAKE_CURRENT_SOURCE_DIR}/check_vtk.py")
 ped_add_test(NAME scenarios_run_test SOURCES run_test.cpp LIBS ped::scenarios nlohmann_json::nlohmann_json LABELS validation
              TIMEOUT 900)
+ped_add_test(NAME scenarios_run_behaviour_test SOURCES run_behaviour_test.cpp LIBS ped::scenarios nlohmann_json::nlohmann_json
+             LABELS unit)
+ped_add_test(NAME scenarios_run_regression_test SOURCES run_regression_test.cpp LIBS ped::scenarios
+             nlohmann_json::nlohmann_json LABELS regression TIMEOUT 900)
 ped_add_test(NAME scenarios_placement_test SOURCES placement_test.cpp LIBS ped::scenarios spdlog::spdlog LABELS unit)
 ped_add_test(NAME scenarios_sim_test SOURCES sim_test.cpp LIBS ped::scenarios spdlog::spdlog LABELS unit)
 ped_add_test(NAME scenarios_recorder_test SOURCES recorder_test.cpp LIBS ped::scenarios spdlog::spdlog LABELS unit)

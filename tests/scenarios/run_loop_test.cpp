@@ -8,6 +8,8 @@
 
 #include <filesystem>
 
+#include "engine/core/output.h"
+#include "tests/scenarios/chromium.h"
 #include "tests/scenarios/sim_fixture.h"
 #include "tests/test_tmpdir.h"
 
@@ -104,4 +106,25 @@ TEST(RunScenario, AnInvertedElementStopsTheRunAtItsStepWhateverTheOutputRate) {
   }
   ASSERT_EQ(reasons.size(), 2u);
   EXPECT_EQ(reasons[0], reasons[1]);
+}
+
+// The report of a real run (not a hand-made page): every chart of report.html has data and no script fails, in
+// headless Chromium (30 ms of the FCR at 40 km/h, rigid body on ode: head acceleration, sections, zones, knee,
+// energy and the snapshot at 0 ms).
+TEST(RunScenario, ItsReportRendersWithDataInEveryChart) {
+  if (!ped::test::have_chromium()) GTEST_SKIP() << ped::test::kNoChromium;
+  const ped::test::TempDir tmp;
+  const std::string dir = tmp / "run";
+  const Scenario s = test::scenario("tb024/fcr-40kmh.yaml", {"body.soft_muscles=false", "simulation.backend=ode",
+                                                              "simulation.duration_s=0.03"});
+  const std::string reason = ped::output::run_in_directory(dir, "run", [&](ped::output::RunDirectory& out) {
+    return run_scenario(s, &out).reason;
+  });
+  ASSERT_EQ(reason, "");
+  const auto r = ped::test::render_in_chromium(dir + "/report.html", tmp.path() / "profile");
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  EXPECT_TRUE(r.status["errors"].empty()) << r.status.dump();
+  // Trajectories, head acceleration, section force, section moment, zones, knee, energy + one snapshot (t = 0).
+  ASSERT_EQ(r.status["charts"].size(), 8u) << r.status.dump();
+  for (const auto& c : r.status["charts"]) EXPECT_GT(c["points"].get<int>(), 0) << c.dump();
 }

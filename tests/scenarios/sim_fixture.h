@@ -7,6 +7,9 @@
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
+
+#include "scenarios/recorder.h"
 #include "scenarios/scenario.h"
 #include "scenarios/sim.h"
 
@@ -30,6 +33,18 @@ inline void step(Sim& s) {
   for (auto& e : s.elements) e->apply(*s.world);
   s.world->step();
   for (auto& e : s.elements) e->settle(*s.world);
+}
+
+/// The rigid body on ode: the fastest set-up for the stages' tests.
+inline const std::vector<std::string> kRigidOde{"body.soft_muscles=false", "simulation.backend=ode"};
+
+/// One output sample of `rec` at the world's time, as Recorders::on_sample takes it; checks the declared count.
+inline std::vector<double> sample(Recorder& rec, const Sim& sim) {
+  SampleFrame f(sim, sim.world->time());
+  std::vector<double> row;
+  rec.on_sample(sim, f, row);
+  EXPECT_EQ(row.size(), rec.columns().size()) << rec.name();
+  return row;
 }
 
 }  // namespace ped::scenarios::test
