@@ -369,7 +369,9 @@ TEST(CrossEngineTest, RagdollDropAgrees) {
   const double d = max_difference(hb, ho, &which);
   std::printf("ragdoll drop 300 ms: right knee range %.1f deg; max |bullet - ode| %.3f deg (%s)\n", range_of(hb, 1) / deg,
               d / deg, which.c_str());
-  EXPECT_GT(range_of(hb, 1), 5.0 * deg);  // the knees buckle
+  // The knees buckle: the right knee flexes through 102.9 deg in 300 ms (bullet, measured); a body that stays
+  // stiff or locks its knees would move them a few degrees. Guard: more than 60 deg.
+  EXPECT_GT(range_of(hb, 1), 60.0 * deg);
   EXPECT_LT(d, 3.0 * deg);
 }
 

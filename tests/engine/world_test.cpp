@@ -404,7 +404,13 @@ TEST_P(WorldTest, KinematicBodyMovesAtItsPrescribedVelocityAndPushes) {
   for (int i = 0; i < 2000; ++i) w->step();
   EXPECT_NEAR(w->pose(veh).position.x(), -0.5 + 2.0 * 0.2, 1e-9);
   EXPECT_NEAR(w->linear_velocity(veh).x(), 2.0, 1e-12);
-  EXPECT_GT(w->pose(crate).position.x(), 0.05);  // pushed ahead of the vehicle
+  // Pushed ahead of the vehicle: the vehicle's front face (centre + 0.2 m half-length) reaches x = 0.1 m, 0.2 m
+  // past where it met the crate's back face (crate centre 0, half-length 0.1 m); the crate stays in front of it,
+  // within 5 mm of penetration and contact margin, and it is not thrown off faster than twice the vehicle speed
+  // (the elastic limit against an infinite mass: 4 m/s over the 0.1 s of contact, 0.4 m).
+  const double front = w->pose(veh).position.x() + 0.2, back = w->pose(crate).position.x() - 0.1;
+  EXPECT_GT(back, front - 0.005) << "crate back " << back << " m, vehicle front " << front << " m";
+  EXPECT_LT(back, front + 0.4);
   EXPECT_EQ(w->kinetic_energy(veh), 0.0);
 }
 
