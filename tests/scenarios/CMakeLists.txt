@@ -23,3 +23,4 @@ ped_add_test(NAME scenarios_recorders_head_test SOURCES recorders_head_test.cpp 
 ped_add_test(NAME scenarios_recorders_loads_test SOURCES recorders_loads_test.cpp LIBS ped::scenarios spdlog::spdlog LABELS unit)
 ped_add_test(NAME scenarios_energy_audit_test SOURCES energy_audit_test.cpp LIBS ped::scenarios spdlog::spdlog LABELS unit)
 ped_add_test(NAME scenarios_recorders_vtk_test SOURCES recorders_vtk_test.cpp LIBS ped::scenarios spdlog::spdlog LABELS unit)
+ped_add_test(NAME scenarios_summary_test SOURCES summary_test.cpp LIBS ped::scenarios LABELS unit)

@@ -22,6 +22,12 @@ inline constexpr const char* kNoChromium =
 
 inline bool have_chromium() { return std::filesystem::exists(kChromium); }
 
+/// Chart.js, inlined into every page (report.h write_report's default path).
+inline constexpr const char* kChartJs = "/usr/share/javascript/chart.js/chart.min.js";
+inline constexpr const char* kNoChartJs =
+    "/usr/share/javascript/chart.js/chart.min.js is not installed (Debian's libjs-chart.js; apps/quickstart.sh installs it)";
+inline bool have_chartjs() { return std::filesystem::exists(kChartJs); }
+
 struct RenderStatus {
   nlohmann::json status;  ///< the parsed ped-status (when error is empty)
   std::string error;      ///< why no status could be read ("" when it was)

@@ -281,6 +281,7 @@ TEST(RunCompare, AVariantThatFailsAtBuildDoesNotStopTheOthers) {
 
 TEST(ComparisonHtml, RendersInHeadlessChromiumWithDataInEveryChart) {
   if (!ped::test::have_chromium()) GTEST_SKIP() << ped::test::kNoChromium;
+  if (!ped::test::have_chartjs()) GTEST_SKIP() << ped::test::kNoChartJs;
   const ped::test::TempDir tmp;
   const auto runs = run({"fcr20:vehicle.speed_kmh=20", "fcr40:vehicle.speed_kmh=40"}, "");
   ASSERT_EQ(runs.size(), 2u);
@@ -304,6 +305,7 @@ TEST(ComparisonHtml, RendersInHeadlessChromiumWithDataInEveryChart) {
 }
 
 TEST(ComparisonHtml, AFailedRunIsAColumnWithItsReason) {
+  if (!ped::test::have_chartjs()) GTEST_SKIP() << ped::test::kNoChartJs;
   const ped::test::TempDir tmp;
   const auto runs = run({"good:vehicle.lateral_offset_m=0", "miss:vehicle.lateral_offset_m=1.9"}, "");
   const std::string page = tmp / "comparison.html";

@@ -56,6 +56,7 @@ TEST(Report, DecimateKeepsPeaksAndBoundsSize) {
 }
 
 TEST(Report, PageIsSelfContainedAndEscapesText) {
+  if (!ped::test::have_chartjs()) GTEST_SKIP() << ped::test::kNoChartJs;
   const ped::test::TempDir tmp;
   const std::string page = tmp / "report.html";
   write_report(sample_report(), page);
@@ -78,6 +79,7 @@ TEST(Report, MissingChartJsNamesThePackage) {
 
 TEST(Report, RendersInHeadlessChromiumWithDataInEveryPlot) {
   if (!ped::test::have_chromium()) GTEST_SKIP() << ped::test::kNoChromium;
+  if (!ped::test::have_chartjs()) GTEST_SKIP() << ped::test::kNoChartJs;
   const ped::test::TempDir tmp;
   const std::string page = tmp / "report.html";
   write_report(sample_report(), page);

@@ -113,6 +113,7 @@ TEST(RunScenario, AnInvertedElementStopsTheRunAtItsStepWhateverTheOutputRate) {
 // energy and the snapshot at 0 ms).
 TEST(RunScenario, ItsReportRendersWithDataInEveryChart) {
   if (!ped::test::have_chromium()) GTEST_SKIP() << ped::test::kNoChromium;
+  if (!ped::test::have_chartjs()) GTEST_SKIP() << ped::test::kNoChartJs;
   const ped::test::TempDir tmp;
   const std::string dir = tmp / "run";
   const Scenario s = test::scenario("tb024/fcr-40kmh.yaml", {"body.soft_muscles=false", "simulation.backend=ode",
