@@ -108,9 +108,7 @@ std::unique_ptr<vehicles::Vehicle> make_vehicle(Sim& sim, spdlog::logger& log) {
 
 /// Stage 5: the force elements, in the order they apply their loads: passive joints, ligaments, tethers, vehicle.
 void make_elements(Sim& sim, spdlog::logger& log) {
-  auto passive = std::make_unique<bodies::PassiveJoints>(*sim.world, sim.body);
-  sim.passive = passive.get();
-  sim.elements.push_back(std::move(passive));
+  sim.elements.push_back(std::make_unique<bodies::PassiveJoints>(*sim.world, sim.body));
   sim.elements.push_back(std::make_unique<bodies::Ligaments>(sim.body));
   if (sim.soft_plan) {
     const auto& plan = *sim.soft_plan;
@@ -119,7 +117,6 @@ void make_elements(Sim& sim, spdlog::logger& log) {
         sim.body, sim.soft);
     log.info("soft leg muscles: {} anchors, {} confinement tethers ({:g} Hz, damping ratio {:g}; materials.yaml tether)",
              sim.soft.anchors, tethers->tethers().links.size(), plan.tether_frequency_hz, plan.tether_damping_ratio);
-    sim.tethers = tethers.get();
     sim.elements.push_back(std::move(tethers));
   }
   if (sim.scenario.vehicle) sim.elements.push_back(make_vehicle(sim, log));

@@ -59,8 +59,6 @@ struct Sim {
   bodies::soft::SoftLegs soft;
   engine::BodyId head;  ///< the head segment's body (HIC)
   std::optional<SimVehicle> vehicle;
-  bodies::PassiveJoints* passive = nullptr;      ///< owned by elements
-  bodies::soft::TetherLoads* tethers = nullptr;  ///< owned by elements; null without soft muscles
   /// Applied in this order every step (passive joints, ligaments, tethers, vehicle).
   std::vector<std::unique_ptr<engine::ForceElement>> elements;
   Controller controller;  ///< empty: no actuator

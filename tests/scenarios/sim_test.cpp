@@ -25,9 +25,7 @@ TEST(BuildSim, RigidImpactHasPassiveJointsLigamentsAndTheVehicleInThatOrder) {
   ASSERT_TRUE(s->vehicle.has_value());
   EXPECT_EQ(s->vehicle->type, "fcr");
   EXPECT_NEAR(s->vehicle->speed_mps, 40.0 / 3.6, 1e-12);
-  EXPECT_EQ(s->passive, s->elements[0].get());
   EXPECT_EQ(s->vehicle->vehicle, s->elements[2].get());
-  EXPECT_EQ(s->tethers, nullptr);
   EXPECT_TRUE(s->soft.ids.empty());
   EXPECT_EQ(s->world->body_desc(s->head).name, "AM50/head");
   EXPECT_EQ(s->side, 'r');
@@ -57,7 +55,9 @@ TEST(BuildSim, SoftLegsAddTheTethersAndRaiseTheSubSteps) {
   EXPECT_EQ(s->soft.ids.size(), 20u);
   EXPECT_GE(s->settings.substeps, s->soft_plan->substeps(s->settings.dt));
   EXPECT_TRUE(s->settings.bullet_deformable_world);
-  EXPECT_GT(s->tethers->tethers().links.size(), 100u);
+  const auto* tethers = dynamic_cast<const ped::bodies::soft::TetherLoads*>(s->elements[2].get());
+  ASSERT_NE(tethers, nullptr);
+  EXPECT_GT(tethers->tethers().links.size(), 100u);
   EXPECT_GT(s->vehicle->soft_surface_nodes, 100u);
   EXPECT_GT(s->vehicle->bone_radius_pieces, 0);
   EXPECT_NEAR(s->body_mass_kg(), 77.0, 0.77);
