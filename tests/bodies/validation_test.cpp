@@ -132,8 +132,9 @@ class FemurBeamTest : public ::testing::TestWithParam<en::Backend> {};
 // 3-point bending: supports at the hip and knee ends (span L), lateral load F at the node a = L/3 from the hip.
 // Beam theory (Euler-Bernoulli, simply supported): deflection under the load d = F a^2 b^2 / (3 E I L), b = L - a;
 // mid-span moment M(L/2) = F a / 2. Hip end pinned (ball joint), knee end on a lateral roller (spring free
-// along the bone). Tolerance 5 % as asked; the spring chain is nodally exact for this load, so the residue is
-// only the geometric non-linearity at d/L < 1 % and the settling.
+// along the bone). Reference: Euler-Bernoulli beam theory, the equations above (E, I of section femur_mid_r).
+// Tolerance 5 % (relative, on deflection [mm] and moment [N m]) as asked; the spring chain is nodally exact
+// for this load, so the residue is only the geometric non-linearity at d/L < 1 % and the settling.
 TEST_P(FemurBeamTest, ThreePointBendingMatchesBeamTheory) {
   const BodyModel& m = am50();
   FemurRig r = femur_rig(GetParam(), true);
@@ -169,6 +170,8 @@ TEST_P(FemurBeamTest, ThreePointBendingMatchesBeamTheory) {
 
 // Pure axial load: pinned at the hip, pulled along the bone at the knee end. Every section carries the load:
 // N = F (tension positive) at every cut, and the end displacement is F L / (E A).
+// Reference: statics of a bar (N = F) and Hooke's law (u = F L / (E A)). Tolerances 1e-6 F (2 mN) on each force
+// component, 1e-3 relative on u (the springs are nodally exact for this load).
 TEST_P(FemurBeamTest, AxialLoadGivesTheSectionForce) {
   const BodyModel& m = am50();
   FemurRig r = femur_rig(GetParam(), false);
@@ -195,7 +198,10 @@ INSTANTIATE_TEST_SUITE_P(Backends, FemurBeamTest, ::testing::Values(en::Backend:
 // Standing posture on the ground (friction 0.8) under gravity for 1 s. Uses the posture-holding option (PD on
 // the joint coordinates towards the initial posture, joints.yaml posture_hold: a stand-in for muscle tone);
 // the passive laws alone (Anderson & Pandy) are near zero in mid-range and cannot hold the body upright.
-// Criteria: COM drift < 10 mm, trunk (upper torso z axis) within 2 deg of vertical, head COG drop < 5 mm.
+// Reference: static equilibrium (a body released at rest in a held posture on a rigid floor stays at rest).
+// Tolerances, from issue 4's criterion (COM drift < 10 mm): COM drift < 10 mm, trunk (upper torso z axis) within
+// 2 deg of vertical, head COG drop < 5 mm (measured on bullet / ode: drift 4.07 / 4.14 mm, tilt 0.51 / 0.49 deg,
+// head drop 0.35 / 0.18 mm; printed).
 class StandingTest : public ::testing::TestWithParam<en::Backend> {};
 
 TEST_P(StandingTest, QuietStandingWithPostureHold) {
@@ -225,6 +231,8 @@ TEST_P(StandingTest, QuietStandingWithPostureHold) {
 }
 
 // Without the posture hold the passive laws alone let the body sink: this is why the standing test uses it.
+// Not a comparison with a reference but the guard that the stand-in for muscle tone is needed: COM sinks by
+// more than 50 mm in 0.5 s (measured 239 / 234 mm on bullet / ode; printed).
 TEST_P(StandingTest, PassiveLawsAloneDoNotHoldTheStance) {
   const BodyModel& m = am50();
   auto w = make_world(GetParam());
@@ -304,9 +312,11 @@ double range_of(const History& a, std::size_t k) {
 }
 
 // Leg pendulum about the hip: pelvis fixed to the world, right hip released from 40 deg flexion, knee 20 deg,
-// passive laws only, no ground, 300 ms. Tolerance 2 deg: the two engines solve the same joints with different
-// constraint solvers (Bullet sequential impulses with ERP drift correction, ODE direct LCP); the swing spans
-// tens of degrees, so 2 deg is a few per cent of it and far below the model's own uncertainty.
+// passive laws only, no ground, 300 ms. Reference: the other engine (ODE), both claimed to agree (issue 4).
+// Tolerance 2 deg (max |bullet - ode| over the 5 coordinates and 300 ms; measured 0.006 deg, printed): the two
+// engines solve the same joints with different constraint solvers (Bullet sequential impulses with ERP drift
+// correction, ODE direct LCP); the swing spans tens of degrees, so 2 deg is a few per cent of it and far below
+// the model's own uncertainty.
 TEST(CrossEngineTest, LegPendulumAboutTheHipAgrees) {
   const BodyModel& m = am50();
   Posture p = load_posture(am50_posture_file("standing"), m);
@@ -328,10 +338,14 @@ TEST(CrossEngineTest, LegPendulumAboutTheHipAgrees) {
 }
 
 // Ragdoll drop: the TB024 posture released 20 mm above the ground, passive laws only (no posture hold); the
-// body lands and collapses (the right knee flexes by about 100 deg in 300 ms). Tolerance 3 deg over 300 ms for
-// the leg, spine and neck coordinates: both engines use the same compliant contact law (engine/api
-// ContactSettings) but different contact and constraint solvers, and the collapse amplifies small
-// differences where the legs fold fastest (measured about 2 deg near 250 ms); 3 deg is 3 % of the knee range.
+// body lands and collapses (the right knee flexes by about 100 deg in 300 ms). Reference: the other engine
+// (ODE), both claimed to agree (issue 4, which asked for a justified tolerance, e.g. 2 deg). Tolerance 3 deg
+// (max |bullet - ode|) over 300 ms for the leg, spine and neck coordinates: both engines use the same compliant
+// contact law (engine/api ContactSettings) but different contact and constraint solvers, and the collapse
+// amplifies small differences where the legs fold fastest (measured about 2 deg near 250 ms); 3 deg is 3 % of
+// the knee range.
+// Widened beyond the 2 deg example because the measured 1.990 deg (hip_r_flexion at 255 ms; printed) leaves no
+// margin at 2 deg: the two contact solvers differ at stick/slip (chain-drop study in engine/validation_test.cpp).
 TEST(CrossEngineTest, RagdollDropAgrees) {
   const BodyModel& m = am50();
   Posture p = load_posture(am50_posture_file("tb024_midstance"), m);

@@ -1,4 +1,5 @@
-// The soft leg muscles in the assembled AM50 body (bodies/soft/body_muscles.h):
+// Unit test (label unit: bookkeeping checked by hand-computed sums and an input error, no outside reference) of
+// the soft leg muscles in the assembled AM50 body (bodies/soft/body_muscles.h):
 //  * the AM50 reference taken from the body model equals the stand-in of osim_map.yaml (the volumes built on
 //    the body are the ones the volume tests check);
 //  * the soft mass comes out of the bones: bones + soft = 77 kg exactly, per frame as attributed;

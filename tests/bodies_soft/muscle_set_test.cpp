@@ -12,20 +12,18 @@
 //  * node budget at the default resolution (<= 4200 nodes for both legs) and the mass bookkeeping (sums; each
 //    segment's soft mass below its de Leva 1996 segment mass). The measured masses themselves (docs/soft-muscles.md,
 //    "Mass bookkeeping") are the code's own output: they are pinned in muscle_set_regression_test.cpp.
+// The scenario keys and the input errors are unit tests: muscle_set_input_test.cpp.
 #include "bodies/soft/muscle_set.h"
 
-#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <set>
+#include <stdexcept>
 
 #include "bodies/soft/stability.h"
-#include "engine/core/config.h"
-#include "engine/core/error.h"
 
 using namespace ped::bodies::soft;
-using ::testing::HasSubstr;
 
 namespace {
 
@@ -194,27 +192,4 @@ TEST(LegMuscles, MassBookkeepingPerLegAndSegment) {
   EXPECT_LT(r.by_frame.at("femur_r"), 0.5 * 10.9);
   EXPECT_LT(r.by_frame.at("tibia_r"), 0.6 * 3.33);
   EXPECT_GT(r.by_frame.at("femur_r") + r.by_frame.at("tibia_r"), 0.95 * r.right);
-}
-
-TEST(LegMuscles, ScenarioMeshKeysOverrideTheDefaults) {
-  auto doc = ped::config::Document::parse("body:\n  muscle_mesh:\n    elements_per_length: 20\n    cross_section_cells: 4\n",
-                                          "scn.yaml");
-  const MeshSettings m = read_mesh_settings(doc.root()["body"]["muscle_mesh"], lib().mesh);
-  EXPECT_NO_THROW(doc.finish());
-  EXPECT_EQ(m.elements_per_length, 20);
-  EXPECT_EQ(m.cross_section_cells, 4);
-  auto empty = ped::config::Document::parse("body: {}\n", "scn.yaml");
-  EXPECT_EQ(read_mesh_settings(empty.root()["body"]["muscle_mesh"], lib().mesh).elements_per_length, 12);
-  auto bad = ped::config::Document::parse("body:\n  muscle_mesh: {cross_section_cells: 0}\n", "scn.yaml");
-  read_mesh_settings(bad.root()["body"]["muscle_mesh"], lib().mesh);
-  try {
-    bad.finish();
-    FAIL();
-  } catch (const ped::InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("body.muscle_mesh.cross_section_cells: expected a whole number in [1, 50], found 0"));
-  }
-}
-
-TEST(LegMuscles, MissingDirectoryIsAnInputError) {
-  EXPECT_THROW(load_muscle_library("/nonexistent/muscles"), ped::InputError);
 }

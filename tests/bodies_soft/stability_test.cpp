@@ -8,16 +8,14 @@
 //    eigenvalue bounds the assembled mesh's (Irons & Treharne 1971), so this carries over to whole meshes. The
 //    plain CFL estimate is shown to exceed dt_max by up to 2x (analytic breathing mode of the regular
 //    tetrahedron, tolerance 1e-9 relative).
+// The sub-step arithmetic, the tendon capping and the input errors are unit tests: stability_substeps_test.cpp.
 #include "bodies/soft/stability.h"
 
-#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
 #include <cmath>
-
-#include "engine/core/error.h"
 
 using Vec3 = Eigen::Vector3d;
 using namespace ped::bodies::soft;
@@ -127,28 +125,5 @@ TEST(StableStep, StepIsConservativeAgainstTheElementEigenvalue) {
       EXPECT_GE(s.dt_cfl, exact) << sh.name << " " << mat.name;
       EXPECT_LE(s.dt_cfl, 2.0 * exact) << sh.name << " " << mat.name;
     }
-  }
-}
-
-TEST(StableStep, SubstepsAndCapping) {
-  EXPECT_EQ(substeps_for(1e-4, 2.5e-5), 4);  // exact multiple: no extra step
-  EXPECT_EQ(substeps_for(1e-4, 2.4e-5), 5);
-  EXPECT_EQ(substeps_for(1e-4, 1.0), 1);
-  EXPECT_THROW(substeps_for(0.0, 1e-5), ped::InputError);
-  // Tendon carrier: softened so that its stable step on the same element is dt exactly; a stable material is
-  // left unchanged.
-  const double a = 0.003;
-  const TetMesh m = one_tet(Vec3(0, 0, 0), Vec3(a, 0, 0), Vec3(a, a, 0), Vec3(a, a, a));
-  const TissueMaterial tendon{"tendon", 1.2e9, 0.45, 1220.0};
-  const TissueMaterial capped = capped_for_step(tendon, stable_step(m, tendon, 0.9), 1e-4);
-  EXPECT_NEAR(stable_step(m, capped, 0.9).dt_stable, 1e-4, 1e-15);
-  EXPECT_DOUBLE_EQ(capped.nu, tendon.nu);
-  EXPECT_DOUBLE_EQ(capped.rho, tendon.rho);
-  EXPECT_DOUBLE_EQ(capped_for_step(kMuscle, stable_step(m, kMuscle, 0.9), 1e-5).E, kMuscle.E);
-  try {
-    stable_step(m, kMuscle, 1.2);
-    FAIL();
-  } catch (const ped::InputError& e) {
-    EXPECT_THAT(e.what(), ::testing::HasSubstr("stable time step: safety factor must be in (0, 1], got 1.2"));
   }
 }

@@ -1,6 +1,7 @@
-// Validation of thread independence with soft bodies: two Bullet deformable worlds (each with a soft bar
-// anchored to a fixed and a dynamic bone, a nodal fibre load and a soft block dropped on the ground) stepped
-// concurrently in two threads give bit-identical results to the same worlds stepped one after the other.
+// Unit test (not validation: no reference outside the code) of thread independence with soft bodies: two
+// Bullet deformable worlds (each with a soft bar anchored to a fixed and a dynamic bone, a nodal fibre load and
+// a soft block dropped on the ground) stepped concurrently in two threads give bit-identical results to the
+// same worlds stepped one after the other.
 // (Bullet is built without BT_THREADSAFE; each world owns its solver, its sparse SDF and its forces, and
 // pedimpact's backend has no global state.)
 #include "engine/api/world.h"

@@ -1,15 +1,16 @@
-// Validation of the engine backends against analytic solutions, against each other (Bullet vs ODE)
-// and for thread independence. Tolerances are stated with their reasons next to each check.
+// Validation of the engine backends against analytic solutions and against each other (Bullet vs ODE, which
+// are claimed to agree). Each check names its reference and its tolerance with units and reason. The thread
+// test (bit-identical results in two threads) is a unit test: threads_test.cpp.
 #include "engine/api/world.h"
 #include "engine/core/units.h"
+#include "tests/engine/chain_drop.h"
 #include "tests/engine/engine_test_util.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstring>
+#include <cstdio>
 #include <numbers>
-#include <thread>
 
 namespace ped::engine::test {
 namespace {
@@ -83,8 +84,9 @@ TEST_P(PendulumTest, SmallAnglePeriodMatches2PiSqrtLOverG) {
   const double L = 1.0, r = 0.02, theta0 = 0.05;
   const double T = pendulum_period(GetParam(), theta0, L, r);
   const double T0 = 2 * pi * std::sqrt(L / g0);
-  // 1e-3 relative: the model differs from the ideal simple pendulum by the finite amplitude
-  // (theta0^2/16 = 1.6e-4) and the bob's own inertia (I/(m L^2) / 2 = 8e-5); the time integration
+  // Reference: the small-angle period T0 = 2 pi sqrt(L / g) of a simple pendulum.
+  // Tolerance 1e-3 relative (2.0 ms of 2.006 s): the model differs from the ideal simple pendulum by the
+  // finite amplitude (theta0^2/16 = 1.6e-4) and the bob's own inertia (I/(m L^2) / 2 = 8e-5); the time integration
   // error ((w h)^2 ~ 1e-7) and the crossing interpolation (~1e-7 s) are far smaller.
   EXPECT_NEAR(T / T0, 1.0, 1e-3) << "T = " << T << " s, 2 pi sqrt(L/g) = " << T0 << " s";
 }
@@ -95,7 +97,8 @@ TEST_P(PendulumTest, LargeAnglePeriodMatchesTheEllipticIntegral) {
   // compound pendulum: equivalent length L_eq = (I + m L^2)/(m L); T = 4 sqrt(L_eq/g) K(sin(theta0/2))
   const double Leq = L + 0.4 * r * r / L;
   const double T_exact = 4 * std::sqrt(Leq / g0) * elliptic_K(std::sin(theta0 / 2));
-  // 5e-4 relative: time integration (semi-implicit Euler, w h = 3e-4) and the constraint solvers
+  // Reference: the exact period above (Abramowitz & Stegun 1964, 17.6 for K). Tolerance 5e-4 relative:
+  // time integration (semi-implicit Euler, w h = 3e-4) and the constraint solvers
   // (ERP 0.2, iterative in Bullet) agree with the exact period well below this; 1.35 ms of 2.74 s.
   EXPECT_NEAR(T / T_exact, 1.0, 5e-4) << "T = " << T << " s, elliptic = " << T_exact << " s";
 }
@@ -136,7 +139,9 @@ TEST_P(EngineValidation, BlockSlidesDownAnInclineWithCoulombFriction) {
   double x = 0;
   const double v = slide(GetParam(), alpha, mu, t, &x);
   const double a = g0 * (std::sin(alpha) - mu * std::cos(alpha));  // 2.356 m/s^2
-  // 1 %: the block settles into the contact spring in the first ~1 ms (static sinkage m g / (4 k) = 4 um)
+  // Reference: Coulomb friction on an incline, a = g (sin alpha - mu cos alpha), v = a t, x = a t^2 / 2.
+  // Tolerance 1 % (relative; 0.012 m/s on v, 3 mm on x): the block settles into the contact spring in the first
+  // ~1 ms (static sinkage m g / (4 k) = 4 um)
   EXPECT_NEAR(v, a * t, 0.01 * a * t);
   EXPECT_NEAR(x, 0.5 * a * t * t, 0.01 * 0.5 * a * t * t);
 }
@@ -144,6 +149,8 @@ TEST_P(EngineValidation, BlockSlidesDownAnInclineWithCoulombFriction) {
 TEST_P(EngineValidation, BlockSticksBelowTheFrictionAngle) {
   double x = 0;
   const double v = slide(GetParam(), 10 * units::deg, 0.3, 0.5, &x);  // tan 10 deg = 0.18 < 0.3
+  // Reference: Coulomb friction, tan(alpha) < mu: the block sticks (x = 0, v = 0 exactly).
+  // Tolerance 0.1 mm on x and 1 mm/s on v:
   EXPECT_LT(std::abs(x), 1e-4);  // 0.1 mm creep at most (soft contact, friction cone solved iteratively)
   EXPECT_LT(std::abs(v), 1e-3);
 }
@@ -194,6 +201,7 @@ TEST_P(EngineValidation, FrictionlessDoublePendulumConservesEnergy) {
     worst = std::max(worst, std::abs(ch.w->kinetic_energy() + ch.w->potential_energy() - E0));
   }
   const double scale = 2 * 1.5 * g0 * 0.5;  // m g l of the chain: 14.7 J, the energy that is exchanged
+  // Reference: conservation of energy of a frictionless, undamped system (E = T + V constant).
   // 0.2 % of the exchanged energy: semi-implicit Euler keeps the energy error bounded at O(h); the joint
   // ERP correction adds a little. A missing gravity term, a doubled load or a wrong inertia errs by > 10 %.
   EXPECT_LT(worst / scale, 2e-3) << "max |E - E0| = " << worst << " J";
@@ -204,11 +212,8 @@ TEST_P(EngineValidation, FrictionlessDoublePendulumConservesEnergy) {
 PED_ENGINE_INSTANTIATE(EngineValidation);
 
 // ---------------------------------------------------------------------------------------------------
-// Bullet vs ODE.
-
-struct History {
-  std::vector<double> values;  // flattened samples
-};
+// Bullet vs ODE. Reference: the other engine (ODE); the two backends are claimed to agree (issue 4: the same
+// equations, contact law and step on both; only the constraint and contact solvers differ).
 
 /// Physical pendulum (box hinged at one end, released at 1.2 rad): angle every 1 ms for 300 ms.
 History physical_pendulum(const Config& c) {
@@ -232,66 +237,6 @@ History physical_pendulum(const Config& c) {
   return out;
 }
 
-/// 3-link chain (hinge + limited ball) dropped on the ground: all joint angles and the first link's
-/// tilt every 1 ms for 300 ms. Returns the final world state too (thread test).
-History chain_drop(const Config& c, WorldState* final_state = nullptr, double mu = 0.8) {
-  auto w = make_world(settings_for(c));
-  w->add_ground();
-  const double r = 0.04, l = 0.3, m = 2.0;
-  std::vector<BodyId> links;
-  const Quat along_x = axis_angle(pi / 2, Vec3::UnitY());  // capsule z axis along +x of W
-  const Quat tilt = axis_angle(0.3, Vec3::UnitX());
-  for (int i = 0; i < 3; ++i) {
-    BodyDesc d;
-    d.name = "seg" + std::to_string(i);
-    d.mass = m;
-    d.inertia = rod_inertia(m, r, l);
-    d.pose = {Vec3(i * (l + 2 * r), 0, 0.25 + 0.05 * i), tilt * along_x};
-    d.shapes.push_back(Shape::capsule(r, l));
-    d.material.friction = mu;
-    d.angular_velocity = Vec3(0.5, -1.0, 2.0);
-    links.push_back(w->add_body(d));
-  }
-  // joint frames: at the capsule ends, J z axis along body y (hinge flexes in the body x-z plane)
-  const Quat q_J = axis_angle(-pi / 2, Vec3::UnitX());
-  std::vector<JointId> joints;
-  for (int i = 0; i < 2; ++i) {
-    JointDesc j;
-    j.type = i == 0 ? JointType::hinge : JointType::ball;
-    j.body1 = links[i];
-    j.body2 = links[i + 1];
-    j.frame1 = {Vec3(0, 0, l / 2 + r), q_J};
-    j.frame2 = {Vec3(0, 0, -(l / 2 + r)), q_J};
-    j.angle_limits = {AxisLimit{-1.5, 1.5}, AxisLimit{-0.8, 0.8}, AxisLimit{-0.8, 0.8}};
-    joints.push_back(w->add_joint(j));
-  }
-  // two worlds in the same position must not collide their pieces; but they did not start assembled:
-  // place link i+1 so that the joints are assembled (the positions above are only a starting guess)
-  for (int i = 0; i < 2; ++i) {
-    const Pose X1 = w->pose(links[i]) * w->joint_desc(joints[i]).frame1;
-    BodyState s = w->body_state(links[i + 1]);
-    s.pose = X1 * w->joint_desc(joints[i]).frame2.inverse();
-    s.linear_velocity = w->point_velocity(links[i], s.pose.position);
-    s.angular_velocity = w->angular_velocity(links[i]);
-    w->set_body_state(links[i + 1], s);
-  }
-  History out;
-  for (int i = 0; i < 3000; ++i) {
-    w->step();
-    if (i % 10 == 9) {
-      for (const auto& j : joints) {
-        const Vec3 a = w->joint_coordinates(j).angle;
-        out.values.insert(out.values.end(), {a[0], a[1], a[2]});
-      }
-      const Vec3 axis = w->pose(links[0]).rotate(Vec3::UnitZ());
-      out.values.push_back(std::asin(std::clamp(axis.z(), -1.0, 1.0)));  // pitch of link 0
-      out.values.push_back(w->pose(links[1]).position.z());              // height of the middle link
-    }
-  }
-  if (final_state) *final_state = w->state();
-  return out;
-}
-
 double max_abs_diff(const History& a, const History& b, size_t stride, size_t offset_begin, size_t offset_end) {
   double worst = 0;
   for (size_t i = 0; i + stride <= a.values.size(); i += stride)
@@ -303,8 +248,9 @@ TEST(BulletVsOde, PhysicalPendulumAnglesAgree) {
   const History b = physical_pendulum(kBulletDiscrete), o = physical_pendulum(kOde);
   ASSERT_EQ(b.values.size(), o.values.size());
   const double d = max_abs_diff(b, o, 1, 0, 1);
-  // both integrate the same equations with semi-implicit Euler at the same step; only the constraint
-  // solvers differ (50 sequential-impulse iterations vs direct LCP). 0.05 degree over 300 ms.
+  // Reference: the other engine (ODE), both claimed to agree on a hinged rigid pendulum. Tolerance 0.05 deg
+  // (max |angle difference| over 300 ms): both integrate the same equations with semi-implicit Euler at the same
+  // step; only the constraint solvers differ (50 sequential-impulse iterations vs direct LCP).
   EXPECT_LT(units::to_deg(d), 0.05) << "max angle difference " << units::to_deg(d) << " deg";
   EXPECT_GT(std::abs(b.values.front() - b.values.back()), 0.5);  // it swung
 }
@@ -315,56 +261,30 @@ struct ChainCase {
 };
 
 TEST(BulletVsOde, ThreeLinkChainDroppedOnTheGroundAgrees) {
+  // Reference: the other engine (ODE), both claimed to agree on a jointed chain landing on the ground with
+  // friction. Tolerances: joint/tilt angles as below [deg], middle-link height 10 mm, max over 300 ms.
   // The chain flies identically on both (differences < 1e-4 rad until the first impact at 194 ms); the
   // contact model is the same soft constraint (first impact: 1643 N vs 1646 N). What differs is how
   // the two solvers resolve stick-slip transitions of the pyramid friction: measured maxima over
   // 300 ms were 0.49 deg (mu = 0), 0.62 deg (0.3), 3.17 deg (0.8), 1.48 deg (1.0), 0.06 deg (2.0),
   // unchanged from 200 to 1000 Bullet iterations (so not a convergence issue).
   // Tolerance: the issue's 2 deg where the contact either slides or sticks; mu = 0.8 is the measured
-  // worst case of the transition regime and is held to 4 deg (a known deviation, see the report).
+  // worst case of the transition regime and is held to 4 deg: widened beyond the issue's 2 deg (issue 4 asked
+  // for e.g. 2 deg; the deviation is reported in issue 4's resolution: "0.06-3.2 deg depending on mu"), the
+  // measured 3.168 deg (re-measured for issue 19; 0.495 deg at mu = 0, 0.062 deg at mu = 2) leaves 0.8 deg
+  // margin. The measured maxima are printed.
   for (const ChainCase cc : {ChainCase{0.0, 2.0}, ChainCase{2.0, 2.0}, ChainCase{0.8, 4.0}}) {
     const History b = chain_drop(kBulletDiscrete, nullptr, cc.mu), o = chain_drop(kOde, nullptr, cc.mu);
     ASSERT_EQ(b.values.size(), o.values.size());
     const double d_angles = max_abs_diff(b, o, 8, 0, 7);
     const double d_height = max_abs_diff(b, o, 8, 7, 8);
     SCOPED_TRACE(::testing::Message() << "mu = " << cc.mu);
+    std::printf("chain drop mu = %.1f: max |bullet - ode| angle %.3f deg (tolerance %.1f deg), height %.2f mm\n", cc.mu,
+                units::to_deg(d_angles), cc.tol_deg, d_height * 1e3);
     EXPECT_LT(units::to_deg(d_angles), cc.tol_deg)
         << "max joint/tilt angle difference " << units::to_deg(d_angles) << " deg";
     EXPECT_LT(d_height, 0.01) << "max height difference " << d_height << " m";
     EXPECT_LT(b.values.back(), 0.1);  // the chain did land: middle link low at the end
-  }
-}
-
-// ---------------------------------------------------------------------------------------------------
-// Threads: two worlds stepped in two threads give bit-identical results to sequential runs.
-
-void expect_bit_identical(const WorldState& a, const WorldState& b) {
-  ASSERT_EQ(a.bodies.size(), b.bodies.size());
-  EXPECT_EQ(a.time, b.time);
-  for (size_t i = 0; i < a.bodies.size(); ++i) {
-    EXPECT_EQ(std::memcmp(a.bodies[i].pose.position.data(), b.bodies[i].pose.position.data(), 3 * sizeof(double)), 0);
-    EXPECT_EQ(std::memcmp(a.bodies[i].pose.orientation.coeffs().data(), b.bodies[i].pose.orientation.coeffs().data(),
-                          4 * sizeof(double)),
-              0);
-    EXPECT_EQ(std::memcmp(a.bodies[i].linear_velocity.data(), b.bodies[i].linear_velocity.data(), 3 * sizeof(double)), 0);
-    EXPECT_EQ(std::memcmp(a.bodies[i].angular_velocity.data(), b.bodies[i].angular_velocity.data(), 3 * sizeof(double)), 0);
-  }
-}
-
-TEST(EngineThreads, TwoWorldsInTwoThreadsMatchSequentialRunsBitForBit) {
-  WorldState seq_b, seq_o;
-  chain_drop(kBulletDiscrete, &seq_b);
-  chain_drop(kOde, &seq_o);
-  for (const auto& [ca, cb] : {std::pair{kBulletDiscrete, kOde}, std::pair{kBulletDiscrete, kBulletDiscrete},
-                               std::pair{kOde, kOde}}) {
-    WorldState ra, rb;
-    std::thread ta([&, c = ca] { chain_drop(c, &ra); });
-    std::thread tb([&, c = cb] { chain_drop(c, &rb); });
-    ta.join();
-    tb.join();
-    SCOPED_TRACE(std::string(ca.name) + " + " + cb.name);
-    expect_bit_identical(ra, ca.backend == Backend::ode ? seq_o : seq_b);
-    expect_bit_identical(rb, cb.backend == Backend::ode ? seq_o : seq_b);
   }
 }
 

@@ -110,6 +110,10 @@ TEST(ContactValidation, RigidImpactorOnRigidLegConservesMomentum) {
 // A head sphere (r = 80 mm, 4.5 kg) driven at 14 m/s into the middle of the FCR bonnet along its inward normal,
 // at dt = 1e-4 s and 1e-3 s (14 mm per step): it is stopped inside the bonnet's crushable layer (never deeper than
 // the end of the loading curve, so never through the zone's solid) and comes back out to the outside.
+// Reference: the zone's geometry (its thickness and the last point of its loading curve, data of fcr) and the
+// work-energy theorem. Tolerances: penetration strictly below both depths [m]; energy balance 2 % of the initial
+// 441 J kinetic energy; the contact's work equals the head's change of kinetic energy to 1e-9 of it; the crush
+// depths at the two steps within 10 % of each other (printed, "[ measured ]").
 TEST(ContactValidation, HeadAt14MpsDoesNotTunnelThroughTheBonnet) {
   const VehicleModel fcr = load_vehicle(vehicle_file("fcr"));
   const int zb = fcr.zone_index("bonnet");
