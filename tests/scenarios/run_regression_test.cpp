@@ -32,7 +32,7 @@ TEST(ImpactRun, PaperCaseWithSoftLegMusclesRunsToTheEnd) {
   ASSERT_TRUE(r.ok) << r.summary.dump(2);
   const auto& s = r.summary;
   EXPECT_EQ(s["soft_muscles"], true);
-  EXPECT_GT(s["soft_min_volume_ratio"].get<double>(), 0.1);
+  EXPECT_GT(s["soft_min_volume_ratio"].get<double>(), 0.5);  // measured 0.613 (checked every step)
   EXPECT_LT(s["soft_anchor_error_max_m"].get<double>(), 0.5e-3);
   // The vehicle meets the muscle volumes node by node and the femur/tibia pieces at bone radius + cover: the
   // first contact is a muscle's surface node at the planned 5 ms (the placement sees the nodes), and the nodes

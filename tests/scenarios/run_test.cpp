@@ -89,11 +89,15 @@ TEST(StandingRunSoft, FullBodyWithSoftLegMusclesStandsOneSecond) {
 }
 
 
-// Issue "vehicles and the impact scenario", plausibility of the shipped FCR 40 km/h passive run. Reference:
-// tb024-and-pedestrian-data.md §2.5 (AM50 models on a family car: head impact time roughly 120-150 ms at 40 km/h;
-// the Euro NCAP v7.0 HIT-WAD example spans 98-138 ms) and the issue's range 110-150 ms; the head lands on the
-// bonnet or the windscreen after the body wraps onto the bonnet (head contact behind the bonnet leading edge).
-// Bullet vs ODE: head impact time within 5 % and the head trajectory (vehicle frame) within 50 mm up to impact.
+// Issue "vehicles and the impact scenario": the shipped FCR 40 km/h passive run on Bullet and on ODE.
+// Reference: the other engine, both claimed to agree on the rigid body: head impact time within 5 %, the head
+// trajectory in the vehicle frame within 50 mm up to the impact, the same first-contact and head-impact zones,
+// WAD within 2 %, femur bending moment within 10 % (measured: 1.4 %, 25 mm, equal, 0.8 %, 0.4 %).
+// Plausibility guards, not acceptance limits (tb024-and-pedestrian-data.md §2.5 gives only a low-confidence
+// range for AM50 models on a family car, roughly 120-150 ms at 40 km/h; the Euro NCAP v7.0 HIT-WAD example spans
+// 98-138 ms): head impact 110-150 ms (measured 116.2 / 114.6 ms), on the bonnet or windscreen beyond the bonnet
+// leading edge (WAD > 1.2 m; measured 1.910 / 1.894 m), first contact on the bumper at the planned 5 ms, energy
+// balance within the issue's 5 % (0.79 / 4.9 %), and no HIC15 spike warning.
 TEST(ImpactRun, Fcr40PassiveIsPlausibleAndAgreesOnBothEngines) {
   const std::vector<std::string> common{"vehicle.speed_kmh=40", "output.sample_rate_hz=1000", "body.soft_muscles=false"};
   auto set_b = common, set_o = common;
