@@ -92,7 +92,7 @@ TEST(StandingRunSoft, FullBodyWithSoftLegMusclesStandsOneSecond) {
 // Issue "vehicles and the impact scenario": the shipped FCR 40 km/h passive run on Bullet and on ODE.
 // Reference: the other engine, both claimed to agree on the rigid body: head impact time within 5 %, the head
 // trajectory in the vehicle frame within 50 mm up to the impact, the same first-contact and head-impact zones,
-// WAD within 2 %, femur bending moment within 10 % (measured: 1.4 %, 25 mm, equal, 0.8 %, 0.4 %).
+// WAD within 2 %, femur bending moment within 10 % (measured: 1.4 %, 25 mm, equal, 0.9 %, 1.0 %).
 // Plausibility guards, not acceptance limits (tb024-and-pedestrian-data.md §2.5 gives only a low-confidence
 // range for AM50 models on a family car, roughly 120-150 ms at 40 km/h; the Euro NCAP v7.0 HIT-WAD example spans
 // 98-138 ms): head impact 110-150 ms (measured 116.2 / 114.6 ms), on the bonnet or windscreen beyond the bonnet
@@ -119,8 +119,7 @@ TEST(ImpactRun, Fcr40PassiveIsPlausibleAndAgreesOnBothEngines) {
     // so its WAD is above 0.8 m).
     EXPECT_GT(s["wad_head_m"].get<double>(), 1.2);
     EXPECT_EQ(s["first_contact_zone"], "bumper");
-    // Energy balance within the issue's 5 % (2.7 % bullet, 2.2 % ode measured; 14-17 % before the spring damping, the
-    // rigid contacts and the joints' constraint work were counted).
+    // Energy balance within the issue's 5 % (measured 0.79 % bullet, 4.88 % ode).
     EXPECT_LT(s["energy_error_max"].get<double>(), 0.05) << s["backend"];
     EXPECT_NEAR(s["first_contact_time_s"].get<double>(), 0.005, 2e-4);
     EXPECT_FALSE(s.contains("hic15_warning")) << s["hic15_warning"];  // a head-impact pulse (window ~14 ms)
