@@ -25,6 +25,8 @@ std::unique_ptr<Recorder> joint_recorder(const Sim& sim);
 std::unique_ptr<Recorder> head_recorder(const Sim& sim);
 /// Whole-body centre of mass: rigid segments and soft-body nodes.
 std::unique_ptr<Recorder> com_recorder(const Sim& sim);
+/// That centre of mass now [m]: the segments' mass-weighted COM and every soft-body node with its mass.
+engine::Vec3 whole_body_com(const Sim& sim);
 /// Section loads of every named bone section; peak strain per section, the struck leg's headline loads.
 std::unique_ptr<Recorder> section_recorder(const Sim& sim);
 /// Contact force per vehicle zone; first contact, head impact, zone peaks, contact energy (with a vehicle).

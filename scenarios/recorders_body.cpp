@@ -129,18 +129,7 @@ class CentreOfMass final : public Recorder {
   std::string file() const override { return "timeseries.csv"; }
   std::vector<std::string> columns() const override { return {"com_x_m", "com_y_m", "com_z_m"}; }
   void on_sample(const Sim& sim, SampleFrame&, std::vector<double>& row) override {
-    const double m_rigid = sim.body.model.total_mass();
-    Vec3 mx = m_rigid * bodies::body_com(*sim.world, sim.body);
-    double mt = m_rigid;
-    for (auto id : sim.soft.ids) {
-      const auto x = sim.world->node_positions(id);
-      const auto& nm = sim.world->soft_body_desc(id).node_mass;
-      for (std::size_t i = 0; i < x.size(); ++i) {
-        mx += nm[i] * x[i];
-        mt += nm[i];
-      }
-    }
-    const Vec3 com = mx / mt;
+    const Vec3 com = whole_body_com(sim);
     for (int k = 0; k < 3; ++k) row.push_back(com[k]);
   }
 };
@@ -187,6 +176,21 @@ class Snapshots final : public Recorder {
 };
 
 }  // namespace
+
+engine::Vec3 whole_body_com(const Sim& sim) {
+  const double m_rigid = sim.body.model.total_mass();
+  Vec3 mx = m_rigid * bodies::body_com(*sim.world, sim.body);
+  double mt = m_rigid;
+  for (auto id : sim.soft.ids) {
+    const auto x = sim.world->node_positions(id);
+    const auto& nm = sim.world->soft_body_desc(id).node_mass;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      mx += nm[i] * x[i];
+      mt += nm[i];
+    }
+  }
+  return mx / mt;
+}
 
 std::unique_ptr<Recorder> landmark_recorder(const Sim& sim) { return std::make_unique<Landmarks>(sim); }
 std::unique_ptr<Recorder> joint_recorder(const Sim& sim) { return std::make_unique<Joints>(sim); }

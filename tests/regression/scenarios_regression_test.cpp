@@ -51,6 +51,7 @@
 
 #include "bodies/assemble.h"
 #include "muscles/rig.h"
+#include "scenarios/recorders.h"
 #include "scenarios/run.h"
 #include "scenarios/scenario.h"
 #include "scenarios/sim.h"
@@ -387,21 +388,7 @@ const std::vector<std::string> kImpactKeys = {
     "knee_bending_max_deg", "knee_shear_max_m", "bone_fracture", "energy_error_max", "soft_min_volume_ratio"};
 const std::vector<std::string> kStillKeys = {"status", "steps", "energy_error_max", "soft_min_volume_ratio"};
 
-/// Whole-body COM (bones and soft nodes, as the run's com recorder) [m].
-ped::engine::Vec3 whole_body_com(const Sim& sim) {
-  const double m_rigid = sim.body.model.total_mass();
-  ped::engine::Vec3 mx = m_rigid * ped::bodies::body_com(*sim.world, sim.body);
-  double mt = m_rigid;
-  for (auto id : sim.soft.ids) {
-    const auto x = sim.world->node_positions(id);
-    const auto& nm = sim.world->soft_body_desc(id).node_mass;
-    for (std::size_t i = 0; i < x.size(); ++i) {
-      mx += nm[i] * x[i];
-      mt += nm[i];
-    }
-  }
-  return mx / mt;
-}
+using ped::scenarios::whole_body_com;  // bones and soft nodes, as the run's com recorder [m]
 
 class ScenarioRegression : public ::testing::TestWithParam<ScenarioCase> {};
 
