@@ -320,11 +320,28 @@ std::string default_injury_dir(const std::string& input) {
   return (fs::path("results") / ("injury-" + p.stem().string())).string();
 }
 
-InjuryRun run_injury(const InjuryJob& job) {
-  // ---- everything that can be wrong with the input is checked before anything is written ----
-  const double head_cfc = parse_cfc_class(job.cfc);
-  const double bone_cfc = parse_cfc_class(job.bone_cfc);
-  const CfcFilter convention = filter_convention(job);
+namespace {
+
+/// What the stages of run_injury() share.
+struct Work {
+  const InjuryJob& job;
+  double head_cfc, bone_cfc;  ///< [Hz], 0 = not filtered
+  CfcFilter convention;
+  Record rec;
+  std::vector<std::string> head_names;
+  std::vector<BoneJob> bones;
+  nlohmann::json res;                ///< injury.json
+  std::vector<std::string> report;   ///< the lines printed on stdout
+  std::vector<std::string> warnings;
+  std::optional<HeadAssessment> head;
+  std::vector<BoneAssessment> bone_results;
+  std::vector<std::vector<double>> bone_loads;  ///< filtered N, My, Mz, T, M_res, strain per bone, for bone.csv
+  std::vector<double> bone_t;
+};
+
+/// Stage 1: everything that can be wrong with the input is checked before anything is written.
+Work check_job(const InjuryJob& job) {
+  Work w{job, parse_cfc_class(job.cfc), parse_cfc_class(job.bone_cfc), filter_convention(job), {}, {}, {}, {}, {}, {}, {}, {}, {}, {}};
   check(job.head.empty() || job.head.size() == 3 || job.head.size() == 1,
           "--head: expected 3 columns x,y,z (or 1 resultant), got {}", job.head.size());
   for (const auto* b : {&job.femur, &job.tibia})
@@ -334,18 +351,23 @@ InjuryRun run_injury(const InjuryJob& job) {
     check(std::isfinite(*job.fracture_strain) && *job.fracture_strain > 0 && *job.fracture_strain < 0.5,
             "--fracture-strain: must be in (0, 0.5) (a strain, 0.015 = 1.5 %), got {:g}", *job.fracture_strain);
 
-  const Record rec = load_record(job);
-  const std::vector<std::string> head_names = head_channel_names(job, rec);
-  std::vector<BoneJob> bones;
-  if (!job.femur.empty()) bones.push_back({"femur", job.femur, job.femur_section});
-  if (!job.tibia.empty()) bones.push_back({"tibia", job.tibia, job.tibia_section});
-  check(!head_names.empty() || !bones.empty(),
+  w.rec = load_record(job);
+  w.head_names = head_channel_names(job, w.rec);
+  if (!job.femur.empty()) w.bones.push_back({"femur", job.femur, job.femur_section});
+  if (!job.tibia.empty()) w.bones.push_back({"tibia", job.tibia, job.tibia_section});
+  check(!w.head_names.empty() || !w.bones.empty(),
           "{}: nothing to compute: give the head acceleration channels with --head X,Y,Z (or section loads with --femur "
           "/ --tibia N,My,Mz)",
-          rec.source);
+          w.rec.source);
 
-  nlohmann::json res;
-  std::vector<std::string> report;
+  return w;
+}
+
+/// Stage 2: the input and the filter convention in injury.json.
+void describe_input(Work& w) {
+  const Record& rec = w.rec;
+  nlohmann::json& res = w.res;
+  const CfcFilter& convention = w.convention;
   res["input"] = rec.source;
   res["input_format"] = rec.mme ? "ISO-MME" : "CSV";
   if (!rec.mme) {
@@ -361,186 +383,215 @@ InjuryRun run_injury(const InjuryJob& job) {
       {"initial_state", "steady state on the first sample of each pass"},
       {"min_rate_ratio", convention.min_rate_ratio},
       {"uniform_tolerance", convention.uniform_tolerance}};
-  std::vector<std::string> warnings;
 
-  std::optional<HeadAssessment> head;
+}
+
+/// Stage 3: HIC15/HIC36, peak, 3 ms clip and AIS risk of the head acceleration.
+void head_stage(Work& w) {
+  if (w.head_names.empty()) return;
+  const InjuryJob& job = w.job;
+  const Record& rec = w.rec;
+  nlohmann::json& res = w.res;
+  std::vector<std::string>& report = w.report;
+  std::vector<std::string>& warnings = w.warnings;
+  const std::vector<std::string>& head_names = w.head_names;
+  const double head_cfc = w.head_cfc;
+  const CfcFilter& convention = w.convention;
+  std::optional<HeadAssessment>& head = w.head;
   std::string head_unit;
-  if (!head_names.empty()) {
+  std::vector<Series> cols;
+  for (const auto& n : head_names) cols.push_back(rec.get(n));
+  const double factor = resolve_unit(accel_kind(), cols, job.units, head_unit);
+  HeadInput in;
+  in.t_s = rec.mme ? common_time(cols, rec.source) : rec.t_s;
+  for (auto& c : cols) {
+    for (double& v : c.v) v *= factor;
+    in.acc_mps2.push_back(std::move(c.v));
+    if (rec.mme && head_cfc > 0 && isomme_filter_class_hz(c.filter_class) > 0)
+      warnings.push_back(fmt::format("{} is marked as filtered (class letter '{}'); it was filtered again at CFC {:g}. "
+                                     "Pass --cfc none to use it as it is",
+                                     c.where, c.filter_class, head_cfc));
+  }
+  if (in.acc_mps2.size() == 1)
+    warnings.push_back("head: a single resultant channel was given; SAE J211 filters the axes before the resultant, "
+                       "so filtering the resultant is not equivalent");
+  const auto curves = load_head_risk_curves(job.risk_file.empty() ? default_head_risk_file() : job.risk_file);
+  const auto& curve = find_head_risk_curve(curves, job.risk_curve.empty() ? kDefaultHeadRiskCurve : job.risk_curve);
+  HeadOptions opt;
+  opt.cfc_hz = head_cfc;
+  opt.filter = convention;
+  head = assess_head(in, opt, curve);
+  if (head->peak_g.value > 500.0)
+    warnings.push_back(fmt::format("head: the peak resultant is {:.0f} g, implausible for a head impact; check the "
+                                   "acceleration unit ({} was used)",
+                                   head->peak_g.value, head_unit));
+
+  const HeadAssessment& h = *head;
+  auto win = [](const HicResult& r) {
+    return std::pair{r.found ? nlohmann::json(r.t1_s) : nlohmann::json(nullptr),
+                     r.found ? nlohmann::json(r.t2_s) : nlohmann::json(nullptr)};
+  };
+  res["head_channels"] = head_names;
+  res["head_units"] = head_unit;
+  res["hic15"] = h.hic15.value;
+  std::tie(res["hic15_t1_s"], res["hic15_t2_s"]) = win(h.hic15);
+  res["hic36"] = h.hic36.value;
+  std::tie(res["hic36_t1_s"], res["hic36_t2_s"]) = win(h.hic36);
+  res["head_acc_peak_g"] = h.peak_g.value;
+  res["head_acc_peak_t_s"] = h.peak_g.t_s;
+  res["head_a3ms_g"] = h.a3ms_g ? nlohmann::json(*h.a3ms_g) : nlohmann::json(nullptr);
+  res["risk_ais2plus"] = h.risk.ais2plus;
+  res["risk_ais3plus"] = h.risk.ais3plus;
+  res["risk_ais4plus"] = h.risk.ais4plus;
+  res["risk_curve"] = curve.name;
+  res["risk_curve_source"] = curve.source;
+  res["cfc"] = cfc_json(head_cfc);
+  res["samples"] = h.samples;
+  res["sample_rate_hz"] = h.sample_rate_hz;
+  res["t_start_s"] = in.t_s.front();
+  res["t_end_s"] = in.t_s.back();
+
+  report.push_back(fmt::format("head: {} samples at {:.6g} Hz from {:.6g} to {:.6g} ms, {}", h.samples,
+                               h.sample_rate_hz, in.t_s.front() * 1e3, in.t_s.back() * 1e3, cfc_text(head_cfc)));
+  auto hic_line = [](const char* name, const HicResult& r) {
+    return r.found ? fmt::format("  {} = {:.1f}   window [{:.2f}, {:.2f}] ms", name, r.value, r.t1_s * 1e3, r.t2_s * 1e3)
+                   : fmt::format("  {} = 0 (no window with a positive mean)", name);
+  };
+  report.push_back(hic_line("HIC15", h.hic15));
+  report.push_back(hic_line("HIC36", h.hic36));
+  report.push_back(fmt::format("  peak resultant = {:.1f} g at {:.2f} ms; 3 ms clip = {}", h.peak_g.value,
+                               h.peak_g.t_s * 1e3,
+                               h.a3ms_g ? fmt::format("{:.1f} g", *h.a3ms_g) : std::string("n/a (record < 3 ms)")));
+  report.push_back(fmt::format("  risk from HIC15 ({}): AIS2+ {:.1f} %, AIS3+ {:.1f} %, AIS4+ {:.1f} %", curve.name,
+                               100 * h.risk.ais2plus, 100 * h.risk.ais3plus, 100 * h.risk.ais4plus));
+}
+
+/// Stage 4: section loads, strain and fracture of each long bone given.
+void bone_stage(Work& w) {
+  if (w.bones.empty()) return;
+  const InjuryJob& job = w.job;
+  const Record& rec = w.rec;
+  nlohmann::json& res = w.res;
+  std::vector<std::string>& report = w.report;
+  const double bone_cfc = w.bone_cfc;
+  const CfcFilter& convention = w.convention;
+  std::vector<BoneAssessment>& bone_results = w.bone_results;
+  std::vector<std::vector<double>>& bone_loads = w.bone_loads;
+  std::vector<double>& bone_t = w.bone_t;
+  const BoneData data = load_bone_data(job.bone_file.empty() ? default_bone_file() : job.bone_file);
+  const InjuryTolerances tol = load_tolerances(job.tolerance_file.empty() ? default_tolerances_file() : job.tolerance_file);
+  const double eps_limit = job.fracture_strain.value_or(tol.fracture_strain);
+  const std::string eps_source = job.fracture_strain ? "--fracture-strain" : tol.fracture_strain_source;
+  nlohmann::json bj;
+  for (const auto& b : w.bones) {
+    const BoneSection& sec = data.section(b.section);
+    const BoneMaterial& mat = data.material(sec.material);
     std::vector<Series> cols;
-    for (const auto& n : head_names) cols.push_back(rec.get(n));
-    const double factor = resolve_unit(accel_kind(), cols, job.units, head_unit);
-    HeadInput in;
-    in.t_s = rec.mme ? common_time(cols, rec.source) : rec.t_s;
-    for (auto& c : cols) {
-      for (double& v : c.v) v *= factor;
-      in.acc_mps2.push_back(std::move(c.v));
-      if (rec.mme && head_cfc > 0 && isomme_filter_class_hz(c.filter_class) > 0)
-        warnings.push_back(fmt::format("{} is marked as filtered (class letter '{}'); it was filtered again at CFC {:g}. "
-                                       "Pass --cfc none to use it as it is",
-                                       c.where, c.filter_class, head_cfc));
+    for (const auto& n : b.cols) cols.push_back(rec.get(n));
+    std::vector<Series> force{cols[0]}, moments(cols.begin() + 1, cols.end());
+    std::string ftok, mtok;
+    const double ff = resolve_unit(force_kind(), force, job.force_units, ftok);
+    const double mf = resolve_unit(moment_kind(), moments, job.moment_units, mtok);
+    const std::vector<double> t = rec.mme ? common_time(cols, rec.source) : rec.t_s;
+    SectionHistory hist;
+    hist.t_s = t;
+    std::vector<std::vector<double>> ch(cols.size());
+    double dt = 0;
+    if (bone_cfc > 0) {
+      CfcFilter f = convention;
+      f.cfc_hz = bone_cfc;
+      dt = uniform_interval(t, f.uniform_tolerance, fmt::format("{} section loads", b.bone));
+      for (std::size_t c = 0; c < cols.size(); ++c) {
+        std::vector<double> v = cols[c].v;
+        for (double& x : v) x *= (c == 0 ? ff : mf);
+        ch[c] = cfc_filter(v, dt, f, cols[c].where);
+      }
+    } else {
+      for (std::size_t c = 0; c < cols.size(); ++c) {
+        ch[c] = cols[c].v;
+        for (double& x : ch[c]) x *= (c == 0 ? ff : mf);
+      }
     }
-    if (in.acc_mps2.size() == 1)
-      warnings.push_back("head: a single resultant channel was given; SAE J211 filters the axes before the resultant, "
-                         "so filtering the resultant is not equivalent");
-    const auto curves = load_head_risk_curves(job.risk_file.empty() ? default_head_risk_file() : job.risk_file);
-    const auto& curve = find_head_risk_curve(curves, job.risk_curve.empty() ? kDefaultHeadRiskCurve : job.risk_curve);
-    HeadOptions opt;
-    opt.cfc_hz = head_cfc;
-    opt.filter = convention;
-    head = assess_head(in, opt, curve);
-    if (head->peak_g.value > 500.0)
-      warnings.push_back(fmt::format("head: the peak resultant is {:.0f} g, implausible for a head impact; check the "
-                                     "acceleration unit ({} was used)",
-                                     head->peak_g.value, head_unit));
-
-    const HeadAssessment& h = *head;
-    auto win = [](const HicResult& r) {
-      return std::pair{r.found ? nlohmann::json(r.t1_s) : nlohmann::json(nullptr),
-                       r.found ? nlohmann::json(r.t2_s) : nlohmann::json(nullptr)};
-    };
-    res["head_channels"] = head_names;
-    res["head_units"] = head_unit;
-    res["hic15"] = h.hic15.value;
-    std::tie(res["hic15_t1_s"], res["hic15_t2_s"]) = win(h.hic15);
-    res["hic36"] = h.hic36.value;
-    std::tie(res["hic36_t1_s"], res["hic36_t2_s"]) = win(h.hic36);
-    res["head_acc_peak_g"] = h.peak_g.value;
-    res["head_acc_peak_t_s"] = h.peak_g.t_s;
-    res["head_a3ms_g"] = h.a3ms_g ? nlohmann::json(*h.a3ms_g) : nlohmann::json(nullptr);
-    res["risk_ais2plus"] = h.risk.ais2plus;
-    res["risk_ais3plus"] = h.risk.ais3plus;
-    res["risk_ais4plus"] = h.risk.ais4plus;
-    res["risk_curve"] = curve.name;
-    res["risk_curve_source"] = curve.source;
-    res["cfc"] = cfc_json(head_cfc);
-    res["samples"] = h.samples;
-    res["sample_rate_hz"] = h.sample_rate_hz;
-    res["t_start_s"] = in.t_s.front();
-    res["t_end_s"] = in.t_s.back();
-
-    report.push_back(fmt::format("head: {} samples at {:.6g} Hz from {:.6g} to {:.6g} ms, {}", h.samples,
-                                 h.sample_rate_hz, in.t_s.front() * 1e3, in.t_s.back() * 1e3, cfc_text(head_cfc)));
-    auto hic_line = [](const char* name, const HicResult& r) {
-      return r.found ? fmt::format("  {} = {:.1f}   window [{:.2f}, {:.2f}] ms", name, r.value, r.t1_s * 1e3, r.t2_s * 1e3)
-                     : fmt::format("  {} = 0 (no window with a positive mean)", name);
-    };
-    report.push_back(hic_line("HIC15", h.hic15));
-    report.push_back(hic_line("HIC36", h.hic36));
-    report.push_back(fmt::format("  peak resultant = {:.1f} g at {:.2f} ms; 3 ms clip = {}", h.peak_g.value,
-                                 h.peak_g.t_s * 1e3,
-                                 h.a3ms_g ? fmt::format("{:.1f} g", *h.a3ms_g) : std::string("n/a (record < 3 ms)")));
-    report.push_back(fmt::format("  risk from HIC15 ({}): AIS2+ {:.1f} %, AIS3+ {:.1f} %, AIS4+ {:.1f} %", curve.name,
-                                 100 * h.risk.ais2plus, 100 * h.risk.ais3plus, 100 * h.risk.ais4plus));
-  }
-
-  // ---- bones ----
-  std::vector<BoneAssessment> bone_results;
-  std::vector<std::vector<double>> bone_loads;  // filtered N, My, Mz, T per bone, for bone.csv
-  std::vector<double> bone_t;
-  if (!bones.empty()) {
-    const BoneData data = load_bone_data(job.bone_file.empty() ? default_bone_file() : job.bone_file);
-    const InjuryTolerances tol = load_tolerances(job.tolerance_file.empty() ? default_tolerances_file() : job.tolerance_file);
-    const double eps_limit = job.fracture_strain.value_or(tol.fracture_strain);
-    const std::string eps_source = job.fracture_strain ? "--fracture-strain" : tol.fracture_strain_source;
-    nlohmann::json bj;
-    for (const auto& b : bones) {
-      const BoneSection& sec = data.section(b.section);
-      const BoneMaterial& mat = data.material(sec.material);
-      std::vector<Series> cols;
-      for (const auto& n : b.cols) cols.push_back(rec.get(n));
-      std::vector<Series> force{cols[0]}, moments(cols.begin() + 1, cols.end());
-      std::string ftok, mtok;
-      const double ff = resolve_unit(force_kind(), force, job.force_units, ftok);
-      const double mf = resolve_unit(moment_kind(), moments, job.moment_units, mtok);
-      const std::vector<double> t = rec.mme ? common_time(cols, rec.source) : rec.t_s;
-      SectionHistory hist;
-      hist.t_s = t;
-      std::vector<std::vector<double>> ch(cols.size());
-      double dt = 0;
-      if (bone_cfc > 0) {
-        CfcFilter f = convention;
-        f.cfc_hz = bone_cfc;
-        dt = uniform_interval(t, f.uniform_tolerance, fmt::format("{} section loads", b.bone));
-        for (std::size_t c = 0; c < cols.size(); ++c) {
-          std::vector<double> v = cols[c].v;
-          for (double& x : v) x *= (c == 0 ? ff : mf);
-          ch[c] = cfc_filter(v, dt, f, cols[c].where);
-        }
-      } else {
-        for (std::size_t c = 0; c < cols.size(); ++c) {
-          ch[c] = cols[c].v;
-          for (double& x : ch[c]) x *= (c == 0 ? ff : mf);
-        }
-      }
-      hist.n_n = ch[0];
-      hist.my_nm = ch[1];
-      hist.mz_nm = ch[2];
-      if (ch.size() == 4) hist.t_nm = ch[3];
-      double tol_m = 0;
-      std::string tol_src;
-      if (!sec.tolerance.empty()) {
-        const auto& bt = tol.bending_for(sec.tolerance);
-        tol_m = bt.moment_nm;
-        tol_src = bt.source;
-      }
-      BoneAssessment a = assess_bone(b.bone, sec, mat, hist, eps_limit, tol_m, tol_src);
-      nlohmann::json o;
-      o["columns"] = b.cols;
-      o["force_units"] = ftok;
-      o["moment_units"] = mtok;
-      o["cfc"] = cfc_json(bone_cfc);
-      o["section"] = sec.name;
-      o["section_status"] = sec.status;
-      o["section_source"] = sec.source;
-      o["area_mm2"] = sec.area_m2 * 1e6;
-      o["Iy_mm4"] = sec.iy_m4 * 1e12;
-      o["Iz_mm4"] = sec.iz_m4 * 1e12;
-      o["J_mm4"] = sec.j_m4 * 1e12;
-      o["material"] = mat.name;
-      o["youngs_modulus_GPa"] = mat.youngs_modulus_pa * 1e-9;
-      o["poisson_ratio"] = mat.poisson_ratio;
-      o["material_source"] = mat.source;
-      o["max_principal_strain"] = a.peak_strain;
-      o["max_principal_strain_t_s"] = a.peak_strain_t_s;
-      o["max_principal_strain_theta_deg"] = a.peak_strain_theta_rad * 180.0 / std::numbers::pi;
-      o["axial_strain_max"] = a.peak_axial_strain;
-      o["axial_strain_min"] = a.min_axial_strain;
-      o["moment_peak_Nm"] = a.peak_moment_nm;
-      o["moment_peak_t_s"] = a.peak_moment_t_s;
-      o["axial_force_peak_N"] = a.peak_axial_force_n;
-      o["tolerance_Nm"] = num_or_null(tol_m > 0 ? tol_m : NAN);
-      o["tolerance_source"] = tol_src;
-      o["moment_ratio"] = num_or_null(tol_m > 0 ? a.moment_ratio : NAN);
-      o["fracture_strain"] = eps_limit;
-      o["fracture_strain_source"] = eps_source;
-      o["fracture"] = a.fracture;
-      bj[b.bone] = o;
-      report.push_back(fmt::format("{} ({}, {}): max principal strain {:.3f} % at {:.2f} ms; {} (threshold {:.2f} %)",
-                                   b.bone, sec.name, cfc_text(bone_cfc), 100 * a.peak_strain, a.peak_strain_t_s * 1e3,
-                                   a.fracture ? "FRACTURE predicted" : "no fracture", 100 * eps_limit));
-      if (tol_m > 0)
-        report.push_back(fmt::format("  peak bending moment {:.1f} N*m at {:.2f} ms = {:.2f} x tolerance {:g} N*m",
-                                     a.peak_moment_nm, a.peak_moment_t_s * 1e3, a.moment_ratio, tol_m));
-      if (bone_t.empty()) bone_t = t;
-      if (bone_t.size() == t.size()) {
-        for (auto& c : ch) bone_loads.push_back(c);
-        if (ch.size() == 3) bone_loads.push_back(std::vector<double>(t.size(), 0.0));
-        bone_loads.push_back(a.moment_t);
-        bone_loads.push_back(a.strain_t);
-      }
-      bone_results.push_back(std::move(a));
+    hist.n_n = ch[0];
+    hist.my_nm = ch[1];
+    hist.mz_nm = ch[2];
+    if (ch.size() == 4) hist.t_nm = ch[3];
+    double tol_m = 0;
+    std::string tol_src;
+    if (!sec.tolerance.empty()) {
+      const auto& bt = tol.bending_for(sec.tolerance);
+      tol_m = bt.moment_nm;
+      tol_src = bt.source;
     }
-    res["bones"] = bj;
+    BoneAssessment a = assess_bone(b.bone, sec, mat, hist, eps_limit, tol_m, tol_src);
+    nlohmann::json o;
+    o["columns"] = b.cols;
+    o["force_units"] = ftok;
+    o["moment_units"] = mtok;
+    o["cfc"] = cfc_json(bone_cfc);
+    o["section"] = sec.name;
+    o["section_status"] = sec.status;
+    o["section_source"] = sec.source;
+    o["area_mm2"] = sec.area_m2 * 1e6;
+    o["Iy_mm4"] = sec.iy_m4 * 1e12;
+    o["Iz_mm4"] = sec.iz_m4 * 1e12;
+    o["J_mm4"] = sec.j_m4 * 1e12;
+    o["material"] = mat.name;
+    o["youngs_modulus_GPa"] = mat.youngs_modulus_pa * 1e-9;
+    o["poisson_ratio"] = mat.poisson_ratio;
+    o["material_source"] = mat.source;
+    o["max_principal_strain"] = a.peak_strain;
+    o["max_principal_strain_t_s"] = a.peak_strain_t_s;
+    o["max_principal_strain_theta_deg"] = a.peak_strain_theta_rad * 180.0 / std::numbers::pi;
+    o["axial_strain_max"] = a.peak_axial_strain;
+    o["axial_strain_min"] = a.min_axial_strain;
+    o["moment_peak_Nm"] = a.peak_moment_nm;
+    o["moment_peak_t_s"] = a.peak_moment_t_s;
+    o["axial_force_peak_N"] = a.peak_axial_force_n;
+    o["tolerance_Nm"] = num_or_null(tol_m > 0 ? tol_m : NAN);
+    o["tolerance_source"] = tol_src;
+    o["moment_ratio"] = num_or_null(tol_m > 0 ? a.moment_ratio : NAN);
+    o["fracture_strain"] = eps_limit;
+    o["fracture_strain_source"] = eps_source;
+    o["fracture"] = a.fracture;
+    bj[b.bone] = o;
+    report.push_back(fmt::format("{} ({}, {}): max principal strain {:.3f} % at {:.2f} ms; {} (threshold {:.2f} %)",
+                                 b.bone, sec.name, cfc_text(bone_cfc), 100 * a.peak_strain, a.peak_strain_t_s * 1e3,
+                                 a.fracture ? "FRACTURE predicted" : "no fracture", 100 * eps_limit));
+    if (tol_m > 0)
+      report.push_back(fmt::format("  peak bending moment {:.1f} N*m at {:.2f} ms = {:.2f} x tolerance {:g} N*m",
+                                   a.peak_moment_nm, a.peak_moment_t_s * 1e3, a.moment_ratio, tol_m));
+    if (bone_t.empty()) bone_t = t;
+    if (bone_t.size() == t.size()) {
+      for (auto& c : ch) bone_loads.push_back(c);
+      if (ch.size() == 3) bone_loads.push_back(std::vector<double>(t.size(), 0.0));
+      bone_loads.push_back(a.moment_t);
+      bone_loads.push_back(a.strain_t);
+    }
+    bone_results.push_back(std::move(a));
   }
-  if (!warnings.empty()) res["warnings"] = warnings;
+  res["bones"] = bj;
+}
 
+/// Stage 5: the run directory: summary.json, injury.json, filtered.csv, bone.csv.
+InjuryRun write_outputs(Work& w) {
+  const InjuryJob& job = w.job;
+  const Record& rec = w.rec;
+  nlohmann::json& res = w.res;
+  std::vector<std::string>& report = w.report;
+  std::vector<std::string>& warnings = w.warnings;
+  const std::vector<std::string>& head_names = w.head_names;
+  const std::optional<HeadAssessment>& head = w.head;
+  const std::vector<BoneAssessment>& bone_results = w.bone_results;
+  const std::vector<std::vector<double>>& bone_loads = w.bone_loads;
+  const std::vector<double>& bone_t = w.bone_t;
   // ---- outputs ----
   InjuryRun run;
   run.dir = job.out_dir.empty() ? default_injury_dir(job.input) : job.out_dir;
   std::vector<std::string> files{"injury.json"};
   output::run_in_directory(run.dir, "injury", [&](output::RunDirectory& dir) {
     dir.log().info("input {} ({})", rec.source, rec.mme ? "ISO-MME" : "CSV");
-    for (const auto& w : warnings) dir.log().warn("{}", w);
+    for (const auto& msg : warnings) dir.log().warn("{}", msg);
     for (const auto& l : report) dir.log().info("{}", l);
     auto& sum = dir.summary();
     sum["input"] = rec.source;
@@ -590,11 +641,22 @@ InjuryRun run_injury(const InjuryJob& job) {
   files.insert(files.end(), {"summary.json", "run.log"});
   std::string flist;
   for (const auto& f : files) flist += (flist.empty() ? "" : ", ") + f;
-  for (const auto& w : warnings) report.push_back("warning: " + w);
+  for (const auto& msg : warnings) report.push_back("warning: " + msg);
   report.push_back(fmt::format("results in {}/ ({})", run.dir, flist));
   run.results = std::move(res);
   run.report = std::move(report);
   return run;
+}
+
+}  // namespace
+
+InjuryRun run_injury(const InjuryJob& job) {
+  Work w = check_job(job);
+  describe_input(w);
+  head_stage(w);
+  bone_stage(w);
+  if (!w.warnings.empty()) w.res["warnings"] = w.warnings;
+  return write_outputs(w);
 }
 
 }  // namespace ped::injury
