@@ -10,18 +10,13 @@
 #include <cmath>
 
 #include "engine/core/error.h"
+#include "tests/bodies_soft/test_models.h"
 
 using Vec3 = Eigen::Vector3d;
 using namespace ped::bodies::soft;
+using soft_test::one_tet;
 
 namespace {
-
-TetMesh one_tet(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
-  TetMesh m;
-  m.nodes = {a, b, c, d};
-  m.tets = {{0, 1, 2, 3}};
-  return m;
-}
 
 const TissueMaterial kMuscle{"belly", 22350.0, 0.49, 1060.0};
 

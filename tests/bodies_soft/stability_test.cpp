@@ -17,17 +17,13 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
+#include "tests/bodies_soft/test_models.h"
+
 using Vec3 = Eigen::Vector3d;
 using namespace ped::bodies::soft;
+using soft_test::one_tet;
 
 namespace {
-
-TetMesh one_tet(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
-  TetMesh m;
-  m.nodes = {a, b, c, d};
-  m.tets = {{0, 1, 2, 3}};
-  return m;
-}
 
 /// 2 / omega_max of a linear elastic tetrahedron with lumped mass.
 double exact_element_limit(const TetMesh& m, const TissueMaterial& mat) {

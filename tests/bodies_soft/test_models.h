@@ -9,6 +9,7 @@
 #include "bodies/soft/material.h"
 #include "bodies/soft/muscle_volume.h"
 #include "bodies/soft/osim.h"
+#include "bodies/soft/tet_mesh.h"
 
 namespace soft_test {
 
@@ -171,6 +172,15 @@ inline ped::bodies::soft::MuscleSpec test_spec() {
   s.belly_length_factor = 1.5;
   s.aspect = 1.5;
   return s;
+}
+
+/// One tetrahedron a, b, c, d [m] as a mesh.
+inline ped::bodies::soft::TetMesh one_tet(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
+                                          const Eigen::Vector3d& d) {
+  ped::bodies::soft::TetMesh m;
+  m.nodes = {a, b, c, d};
+  m.tets = {{0, 1, 2, 3}};
+  return m;
 }
 
 }  // namespace soft_test
