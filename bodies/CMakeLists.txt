@@ -4,5 +4,7 @@ ped_module(NAME bodies
   SOURCES kinematics.cpp passive.cpp model.cpp anthropometry.cpp load.cpp posture.cpp measure.cpp assemble.cpp passive_joints.cpp
   PUBLIC_DEPS ped::core ped::injury ped::engine_api Eigen3::Eigen fmt::fmt)
 
+# Muscle paths shared by the soft volumes and the 1D muscles (issue 12).
+add_subdirectory(paths)
 # Soft 3D leg-muscle volumes (issue 5): meshing, materials, strands, stable step.
 add_subdirectory(soft)

@@ -1,10 +1,9 @@
-# ped::soft_muscles: soft 3D leg-muscle volumes (issue 5, engine-independent part): OpenSim model reader,
-# mapping onto the AM50 frames, centre lines, swept tetrahedral meshes with tendon / transition / belly zones,
+# ped::soft_muscles: soft 3D leg-muscle volumes (issue 5, engine-independent part) on the shared paths of
+# bodies/paths (OpenSim reader, AM50 mapping, wrapping): centre lines, swept tetrahedral meshes with tendon / transition / belly zones,
 # fibre strands, anchor node sets, tissue materials, stable time step and conversion to engine::SoftBodyDesc.
 # engine/api only (no backend symbols); body_muscles.h puts the
 # volumes into an assembled ped::bodies body.
 ped_module(NAME soft_muscles
-  SOURCES osim.cpp am50_map.cpp centerline.cpp wrap.cpp tet_mesh.cpp material.cpp stability.cpp
+  SOURCES centerline.cpp tet_mesh.cpp material.cpp stability.cpp
           muscle_volume.cpp soft_body.cpp muscle_set.cpp body_muscles.cpp
-  PUBLIC_DEPS ped::core Eigen3::Eigen fmt::fmt ped::engine_api ped::bodies
-  PRIVATE_DEPS pugixml::pugixml)
+  PUBLIC_DEPS ped::core Eigen3::Eigen fmt::fmt ped::engine_api ped::bodies ped::muscle_paths)

@@ -6,16 +6,19 @@
 #include <string>
 #include <vector>
 
-#include "bodies/soft/am50_map.h"
+#include "bodies/paths/am50_map.h"
 #include "bodies/soft/material.h"
 #include "bodies/soft/muscle_volume.h"
-#include "bodies/soft/osim.h"
+#include "bodies/paths/osim.h"
 
 namespace ped::config {
 class Value;
 }
 
 namespace ped::bodies::soft {
+
+// The OpenSim reader, the AM50 mapping and the wrapping live in bodies/paths (shared with the 1D muscles).
+using namespace ped::bodies::paths;
 
 /// Everything read from the muscles data directory, validated once.
 struct MuscleLibrary {

@@ -6,7 +6,7 @@
 #include <numbers>
 
 #include "bodies/soft/centerline.h"
-#include "bodies/soft/wrap.h"
+#include "bodies/paths/wrap.h"
 #include "engine/core/error.h"
 
 namespace ped::bodies::soft {
@@ -58,39 +58,7 @@ namespace {
 
 std::string suffix(char side) { return side == 'r' ? "_r" : "_l"; }
 
-const Pose& frame_pose(const FramePoses& poses, const std::string& frame, const std::string& muscle) {
-  auto it = poses.find(frame);
-  check(it != poses.end(), "muscle '{}': no pose given for AM50 frame '{}'", muscle, frame);
-  return it->second;
-}
-
-std::vector<const OsimPathPoint*> kept_points(const OsimMuscle& om, const MuscleSpec& spec, char side,
-                                              std::size_t* cut_index) {
-  auto pts = om.active_points();
-  *cut_index = pts.size();
-  if (!spec.end_body.empty()) {
-    const std::string target = spec.end_body + suffix(side);
-    std::size_t first = pts.size();
-    for (std::size_t i = pts.size(); i-- > 0;)
-      if (pts[i]->body == target) first = i;
-    check(first < pts.size(), "muscle '{}': end_body '{}' has no path point of '{}'", spec.name, target, om.name);
-    check(first >= 1, "muscle '{}': end_body '{}' leaves fewer than 2 path points", spec.name, target);
-    *cut_index = first + 1;
-  }
-  return pts;
-}
-
-Vec3 point_W(const OsimPathPoint& p, const Am50Map& map, const FramePoses& poses, const std::string& muscle) {
-  const BodyMap& bm = map.body(p.body);
-  return frame_pose(poses, bm.frame, muscle).transform(bm.point(p.location));
-}
-
-double polyline_length(const std::vector<Vec3>& v, std::size_t from = 0, std::size_t to = std::string::npos) {
-  double L = 0.0;
-  to = std::min(to, v.size());
-  for (std::size_t i = from + 1; i < to; ++i) L += (v[i] - v[i - 1]).norm();
-  return L;
-}
+PathSpec path_spec(const MuscleSpec& s) { return {s.name, s.osim, s.end_body}; }
 
 double point_segment_distance(const Vec3& x, const Vec3& a, const Vec3& b) {
   const Vec3 d = b - a;
@@ -158,38 +126,14 @@ std::array<int, kZoneCount> allocate_layers(const std::array<double, kZoneCount>
 
 PosedPath posed_path(const MuscleSpec& spec, char side, const MuscleContext& ctx, const FramePoses& poses,
                      const MeshSettings& mesh) {
-  const OsimMuscle& om = ctx.model->muscle(spec.osim + suffix(side));
-  std::size_t cut = 0;
-  const auto pts = kept_points(om, spec, side, &cut);
+  const MusclePath path =
+      muscle_path(path_spec(spec), side, *ctx.model, *ctx.map, *ctx.reference, ctx.shape->specific_tension);
   PosedPath out;
-  for (std::size_t i = 0; i < cut; ++i) out.points.push_back(point_W(*pts[i], *ctx.map, poses, spec.name));
-  out.origin_body = pts.front()->body;
-  out.insertion_body = pts[cut - 1]->body;
-  if (cut < pts.size()) {
-    std::vector<Vec3> ref;
-    for (const auto* p : pts) ref.push_back(point_W(*p, *ctx.map, ctx.reference->frames, spec.name));
-    out.cut_length = polyline_length(ref, cut - 1);
-  }
-  if (mesh.wrap) {
-    std::vector<WrapCylinderPosed> cyl;
-    for (const auto& w : om.wraps) {
-      bool is_cylinder = false;
-      for (const auto& c : ctx.model->wraps) is_cylinder |= c.name == w.wrap_object;
-      if (!is_cylinder) continue;  // other wrap shapes are not modelled (none in the data used)
-      const OsimWrapCylinder& c = ctx.model->wrap(w.wrap_object);
-      if (!c.active) continue;
-      const BodyMap& bm = ctx.map->body(c.body);
-      const Pose& X = frame_pose(poses, bm.frame, spec.name);
-      WrapCylinderPosed p;
-      p.name = c.name;
-      p.radius = c.radius * bm.scale;
-      p.quadrant = c.quadrant;
-      p.X_WC.position = X.transform(bm.point(c.X_BW.position));
-      p.X_WC.orientation = (X.orientation * Quat(bm.R * c.X_BW.orientation.toRotationMatrix())).normalized();
-      cyl.push_back(p);
-    }
-    out.points = wrap_path(out.points, cyl);
-  }
+  out.points = posed_points(path, poses);
+  out.origin_body = path.points.front().osim_body;
+  out.insertion_body = path.points.back().osim_body;
+  out.cut_length = path.cut_length;
+  if (mesh.wrap) out.points = wrap_path(out.points, posed_wraps(path, poses));
   return out;
 }
 
@@ -209,28 +153,10 @@ MuscleVolume build_muscle_volume(const MuscleSpec& spec, char side, const Muscle
   mv.side = side;
   mv.active = spec.active;
 
-  // 1. Path and AM50-scaled Hill parameters.
+  // 1. Path and AM50-scaled Hill parameters (bodies/paths/muscle_path.h, shared with the 1D muscles).
   const PosedPath pp = posed_path(spec, side, ctx, poses, mesh);
   mv.path = pp.points;
-  {
-    const auto pts = om.active_points();
-    const auto X = body_poses(*ctx.model);
-    std::vector<Vec3> os, am;
-    for (const auto* p : pts) {
-      os.push_back(X.at(p->body).transform(p->location));
-      am.push_back(point_W(*p, *ctx.map, ctx.reference->frames, spec.name));
-    }
-    HillParameters& h = mv.hill;
-    h.length_scale = polyline_length(am) / polyline_length(os);
-    h.f_max = om.max_isometric_force;
-    h.l_opt = h.length_scale * om.optimal_fiber_length;
-    h.l_slack = h.length_scale * om.tendon_slack_length - pp.cut_length;
-    h.pennation = om.pennation_angle;
-    h.pcsa = om.max_isometric_force / shape.specific_tension;
-    check(h.l_slack > 0.0,
-          "muscle '{}': the path cut at '{}' ({:.4f} m) is longer than the scaled tendon slack length {:.4f} m",
-          mv.name, spec.end_body, pp.cut_length, h.length_scale * om.tendon_slack_length);
-  }
+  mv.hill = muscle_path(path_spec(spec), side, *ctx.model, *ctx.map, *ctx.reference, shape.specific_tension).hill;
   const HillParameters& h = mv.hill;
 
   // 2. Centre line.

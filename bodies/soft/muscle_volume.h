@@ -38,12 +38,16 @@
 #include <string>
 #include <vector>
 
-#include "bodies/soft/am50_map.h"
+#include "bodies/paths/am50_map.h"
 #include "bodies/soft/material.h"
-#include "bodies/soft/osim.h"
+#include "bodies/paths/muscle_path.h"
+#include "bodies/paths/osim.h"
 #include "bodies/soft/tet_mesh.h"
 
 namespace ped::bodies::soft {
+
+// The OpenSim reader, the AM50 mapping and the wrapping live in bodies/paths (shared with the 1D muscles).
+using namespace ped::bodies::paths;
 
 /// Zones along a muscle, from origin to insertion.
 enum class Zone : int { proximal_tendon = 0, proximal_transition, belly, distal_transition, distal_tendon };
@@ -106,15 +110,7 @@ struct ZoneInfo {
   double mass = 0.0;     ///< [kg]
 };
 
-/// AM50-scaled Hill parameters of a muscle.
-struct HillParameters {
-  double f_max = 0.0;       ///< F_max [N] (unscaled, as the OpenSim Scale tool does)
-  double l_opt = 0.0;       ///< l_CE,opt [m], scaled with the path length
-  double l_slack = 0.0;     ///< l_SEE,0 [m], scaled (and shortened by a cut path part, see end_body)
-  double pennation = 0.0;   ///< alpha at l_CE,opt [rad]
-  double pcsa = 0.0;        ///< PCSA = F_max / specific tension [m^2]
-  double length_scale = 1.0;///< AM50 / OpenSim default-pose path length [-]
-};
+// HillParameters (the AM50-scaled Hill parameters): bodies/paths/muscle_path.h.
 
 struct MuscleVolume {
   std::string name;                ///< e.g. "semitendinosus_r"
@@ -140,8 +136,7 @@ struct MuscleVolume {
   double mass() const;             ///< total [kg]
 };
 
-/// Frame poses of the AM50 body: frame name -> X_W (e.g. from the engine bodies, or the reference).
-using FramePoses = std::map<std::string, Pose>;
+// FramePoses (AM50 frame name -> X_W, e.g. from the engine bodies, or the reference): bodies/paths/muscle_path.h.
 
 /// Everything shared by the muscles of one model.
 struct MuscleContext {

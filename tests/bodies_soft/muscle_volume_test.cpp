@@ -201,5 +201,5 @@ TEST(MuscleVolume, ErrorsNameTheMuscleAndTheParameter) {
   FramePoses missing = f.ref.frames;
   missing.erase("tibia_r");
   EXPECT_THAT(err(soft_test::test_spec(), MeshSettings{}, missing),
-              HasSubstr("muscle 'test_muscle': no pose given for AM50 frame 'tibia_r'"));
+              HasSubstr("muscle 'test_muscle_r': no pose given for AM50 frame 'tibia_r'"));
 }

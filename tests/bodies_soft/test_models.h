@@ -5,10 +5,10 @@
 
 #include <string>
 
-#include "bodies/soft/am50_map.h"
+#include "bodies/paths/am50_map.h"
 #include "bodies/soft/material.h"
 #include "bodies/soft/muscle_volume.h"
-#include "bodies/soft/osim.h"
+#include "bodies/paths/osim.h"
 #include "bodies/soft/tet_mesh.h"
 
 namespace soft_test {

@@ -31,7 +31,7 @@ shape:
 mesh:
   elements_per_length: 12
   cross_section_cells: 3
-  wrap: true              # wrap the paths over Rajagopal's wrap cylinders (bodies/soft/wrap.h)
+  wrap: true              # wrap the paths over Rajagopal's wrap cylinders (bodies/paths/wrap.h)
 
 # Per muscle (right side; the left side uses the model's *_l muscle and mirrors major_axis):
 #   osim: OpenSim muscle name without _r/_l

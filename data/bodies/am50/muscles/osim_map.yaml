@@ -1,4 +1,4 @@
-# Mapping of the OpenSim generic model's body frames onto the AM50 frames (bodies/soft/am50_map.h).
+# Mapping of the OpenSim generic model's body frames onto the AM50 frames (bodies/paths/am50_map.h).
 #
 # model_file: Rajagopal2016.osim in this directory is an unmodified copy of
 #   opensim-org/opensim-models @ 20a888b9655e73fb84963d6e03eee3752cf6074b, Models/Rajagopal/Rajagopal2016.osim

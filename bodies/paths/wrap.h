@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "bodies/soft/osim.h"
+#include "bodies/paths/osim.h"
 
-namespace ped::bodies::soft {
+namespace ped::bodies::paths {
 
 struct WrapCylinderPosed {
   std::string name;
@@ -31,4 +31,4 @@ std::vector<Vec3> wrap_segment(const Vec3& a, const Vec3& b, const WrapCylinderP
 /// Wraps a path (W) over the cylinders in order: each cylinder wraps the first segment that it affects.
 std::vector<Vec3> wrap_path(const std::vector<Vec3>& path, const std::vector<WrapCylinderPosed>& cylinders);
 
-}  // namespace ped::bodies::soft
+}  // namespace ped::bodies::paths

@@ -1,11 +1,11 @@
-#include "bodies/soft/am50_map.h"
+#include "bodies/paths/am50_map.h"
 
 #include <cmath>
 
 #include "engine/core/config.h"
 #include "engine/core/error.h"
 
-namespace ped::bodies::soft {
+namespace ped::bodies::paths {
 
 double Am50Reference::length(std::string_view name) const {
   auto it = lengths.find(std::string(name));
@@ -161,4 +161,4 @@ Am50Map build_am50_map(const OsimModel& model, const MapSpec& spec, const Am50Re
   return map;
 }
 
-}  // namespace ped::bodies::soft
+}  // namespace ped::bodies::paths

@@ -1,6 +1,6 @@
-// Unit tests of the OpenSim reader (bodies/soft/osim.h) on a tiny inline model: functions, joints and frames,
+// Unit tests of the OpenSim reader (bodies/paths/osim.h) on a tiny inline model: functions, joints and frames,
 // forward kinematics at the default pose, path-point kinds, wrap cylinders, and the error messages.
-#include "bodies/soft/osim.h"
+#include "bodies/paths/osim.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -9,9 +9,9 @@
 #include <string>
 
 #include "engine/core/error.h"
-#include "test_models.h"
+#include "tests/bodies_soft/test_models.h"
 
-using namespace ped::bodies::soft;
+using namespace ped::bodies::paths;
 using ::testing::HasSubstr;
 
 namespace {

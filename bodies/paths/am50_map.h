@@ -19,13 +19,13 @@
 #include <utility>
 #include <vector>
 
-#include "bodies/soft/osim.h"
+#include "bodies/paths/osim.h"
 
 namespace ped::config {
 class Value;
 }
 
-namespace ped::bodies::soft {
+namespace ped::bodies::paths {
 
 /// What the AM50 body provides to the mapping (the lead fills it from bodies::BodyModel; the stand-in in
 /// osim_map.yaml reproduces bodies/anthropometry.h for standalone use and tests).
@@ -91,4 +91,4 @@ Am50Reference read_am50_standin(const config::Value& node);
 /// Resolves the mapping at the OpenSim default pose. Throws InputError for unknown bodies / joints / lengths.
 Am50Map build_am50_map(const OsimModel& model, const MapSpec& spec, const Am50Reference& ref);
 
-}  // namespace ped::bodies::soft
+}  // namespace ped::bodies::paths

@@ -1,4 +1,4 @@
-#include "bodies/soft/wrap.h"
+#include "bodies/paths/wrap.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 
 #include "engine/core/error.h"
 
-namespace ped::bodies::soft {
+namespace ped::bodies::paths {
 
 namespace {
 
@@ -94,4 +94,4 @@ std::vector<Vec3> wrap_path(const std::vector<Vec3>& path, const std::vector<Wra
   return out;
 }
 
-}  // namespace ped::bodies::soft
+}  // namespace ped::bodies::paths

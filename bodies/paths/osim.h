@@ -27,7 +27,7 @@
 
 #include "engine/api/world.h"
 
-namespace ped::bodies::soft {
+namespace ped::bodies::paths {
 
 using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
@@ -171,4 +171,4 @@ std::map<std::string, Pose> body_poses(const OsimModel& model, const std::map<st
 /// Origin of a joint's child frame M in ground at the given body poses (the joint centre).
 Vec3 joint_centre(const OsimModel& model, const std::map<std::string, Pose>& poses, std::string_view joint);
 
-}  // namespace ped::bodies::soft
+}  // namespace ped::bodies::paths

@@ -1,5 +1,5 @@
-// Unit tests of the OpenSim -> AM50 frame mapping (bodies/soft/am50_map.h) on the inline two-bone model.
-#include "bodies/soft/am50_map.h"
+// Unit tests of the OpenSim -> AM50 frame mapping (bodies/paths/am50_map.h) on the inline two-bone model.
+#include "bodies/paths/am50_map.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -8,9 +8,9 @@
 
 #include "engine/core/config.h"
 #include "engine/core/error.h"
-#include "test_models.h"
+#include "tests/bodies_soft/test_models.h"
 
-using namespace ped::bodies::soft;
+using namespace ped::bodies::paths;
 using ::testing::HasSubstr;
 
 TEST(Am50Map, AxisChangeOpenSimToAm50) {

@@ -6,13 +6,13 @@
 #include <gtest/gtest.h>
 
 #include "bodies/soft/muscle_set.h"
-#include "bodies/soft/osim.h"
+#include "bodies/paths/osim.h"
 
-using namespace ped::bodies::soft;
+using namespace ped::bodies::paths;
 
 namespace {
 const OsimModel& model() {
-  static const OsimModel m = read_osim_file(default_muscle_directory() + "/Rajagopal2016.osim");
+  static const OsimModel m = read_osim_file(ped::bodies::soft::default_muscle_directory() + "/Rajagopal2016.osim");
   return m;
 }
 }  // namespace

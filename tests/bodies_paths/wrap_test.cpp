@@ -1,6 +1,6 @@
-// Unit tests of path wrapping over cylinders (bodies/soft/wrap.h) against the analytic geodesic: tangent
+// Unit tests of path wrapping over cylinders (bodies/paths/wrap.h) against the analytic geodesic: tangent
 // lines plus an arc, with z linear in the unrolled length.
-#include "bodies/soft/wrap.h"
+#include "bodies/paths/wrap.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -10,7 +10,7 @@
 
 #include "engine/core/error.h"
 
-using namespace ped::bodies::soft;
+using namespace ped::bodies::paths;
 
 namespace {
 

@@ -1,4 +1,4 @@
-#include "bodies/soft/osim.h"
+#include "bodies/paths/osim.h"
 
 #include <pugixml.hpp>
 
@@ -9,7 +9,7 @@
 
 #include "engine/core/error.h"
 
-namespace ped::bodies::soft {
+namespace ped::bodies::paths {
 
 Quat body_fixed_xyz(const Vec3& a) {
   return (Quat(Eigen::AngleAxisd(a.x(), Vec3::UnitX())) * Quat(Eigen::AngleAxisd(a.y(), Vec3::UnitY())) *
@@ -587,4 +587,4 @@ Vec3 joint_centre(const OsimModel& model, const std::map<std::string, Pose>& pos
   return it->second.transform(j.child_offset.position);
 }
 
-}  // namespace ped::bodies::soft
+}  // namespace ped::bodies::paths
