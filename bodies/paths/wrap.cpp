@@ -31,7 +31,7 @@ double wrap_angle(double a) {
 
 }  // namespace
 
-std::vector<Vec3> wrap_segment(const Vec3& a, const Vec3& b, const WrapCylinderPosed& c, double max_arc_step) {
+WrapGeodesic wrap_geodesic(const Vec3& a, const Vec3& b, const WrapCylinderPosed& c) {
   const double r = c.radius;
   require(r > 0.0, c.name, "radius", "> 0 m", r, "m");
   const Pose Xi = c.X_WC.inverse();
@@ -69,16 +69,45 @@ std::vector<Vec3> wrap_segment(const Vec3& a, const Vec3& b, const WrapCylinderP
   int pick = cand[0].length <= cand[1].length ? 0 : 1;
   if (qaxis >= 0 && cand[0].allowed != cand[1].allowed) pick = cand[0].allowed ? 0 : 1;
   const Cand& w = cand[pick];
-  const int n_arc = std::max(1, static_cast<int>(std::ceil(w.delta / max_arc_step)));
+
+  WrapGeodesic g;
+  g.wrapped = true;
+  g.angle = w.delta;
+  g.radius = r;
+  g.theta1 = w.th1;
+  g.direction = w.dir;
+  g.tangent1 = lp;
+  g.unrolled = w.length;
+  g.z0 = P.z();
+  g.z_rise = S.z() - P.z();
+  const double arc2d = r * w.delta;
+  g.arc_length = std::hypot(arc2d, g.z_rise * arc2d / g.unrolled);
+  const double th2 = w.th1 + w.dir * w.delta;
+  g.t1 = c.X_WC.transform(Vec3(r * std::cos(w.th1), r * std::sin(w.th1), g.z0 + g.z_rise * lp / g.unrolled));
+  g.t2 = c.X_WC.transform(Vec3(r * std::cos(th2), r * std::sin(th2), g.z0 + g.z_rise * (lp + arc2d) / g.unrolled));
+  return g;
+}
+
+std::vector<Vec3> arc_points(const WrapGeodesic& g, const WrapCylinderPosed& c, double max_arc_step) {
+  require(max_arc_step > 0.0, c.name, "max_arc_step", "> 0 rad", max_arc_step, "rad");
+  if (!g.wrapped) return {};
+  // The same arithmetic as the former wrap_segment, term by term (its output is pinned by the soft regression
+  // tests): the angle and the unrolled length advance in equal steps, z linearly in the unrolled length.
+  const double r = g.radius;
+  const int n_arc = std::max(1, static_cast<int>(std::ceil(g.angle / max_arc_step)));
   std::vector<Vec3> out;
   out.reserve(static_cast<std::size_t>(n_arc + 1));
   for (int i = 0; i <= n_arc; ++i) {
-    const double th = w.th1 + w.dir * w.delta * i / n_arc;
-    const double ell = lp + r * w.delta * i / n_arc;
-    const double z = P.z() + (S.z() - P.z()) * ell / w.length;
+    const double th = g.theta1 + g.direction * g.angle * i / n_arc;
+    const double ell = g.tangent1 + r * g.angle * i / n_arc;
+    const double z = g.z0 + g.z_rise * ell / g.unrolled;
     out.push_back(c.X_WC.transform(Vec3(r * std::cos(th), r * std::sin(th), z)));
   }
   return out;
+}
+
+std::vector<Vec3> wrap_segment(const Vec3& a, const Vec3& b, const WrapCylinderPosed& c, double max_arc_step) {
+  return arc_points(wrap_geodesic(a, b, c), c, max_arc_step);
 }
 
 std::vector<Vec3> wrap_path(const std::vector<Vec3>& path, const std::vector<WrapCylinderPosed>& cylinders) {
