@@ -70,4 +70,31 @@ double hatze_gamma_for(const ActivationParameters& p, double q, double x) {
   return std::pow(r, 1.0 / p.nu) / hatze_rho(p, x);
 }
 
+double stimulation_for_activation(const ActivationParameters& p, double q, double x) {
+  switch (p.model) {
+    case ActivationModel::direct: return q <= 0.0 ? 0.0 : (q >= 1.0 ? 1.0 : q);
+    case ActivationModel::zajac: {
+      const double e = q - p.q0;
+      if (e <= 0.0) return 0.0;
+      if (e >= 1.0) return 1.0;
+      return p.beta_q * e / (1.0 - e * (1.0 - p.beta_q));  // e < 1, β_q > 0: the denominator is > β_q
+    }
+    case ActivationModel::hatze:
+    case ActivationModel::modified_hatze: {
+      if (q <= p.q0) return 0.0;
+      if (q >= 1.0) return 1.0;
+      const double rho = hatze_rho(p, x);
+      if (!(rho > 0.0)) return 1.0;  // x <= 0: no Ca²⁺ sensitivity, only q0 is reachable
+      const bool cube = p.nu == 3.0;
+      // q >= hatze_q(1, x), with the operations of hatze_q so that q = hatze_q(1, x) itself gives exactly 1
+      const double r1 = cube ? rho * rho * rho : std::pow(rho, p.nu);
+      if (q >= (p.q0 + r1) / (1.0 + r1)) return 1.0;
+      const double r = (q - p.q0) / (1.0 - q);  // (ρ·γ)^ν
+      const double gamma = (cube ? std::cbrt(r) : std::pow(r, 1.0 / p.nu)) / rho;
+      return gamma < 1.0 ? gamma : 1.0;  // rounding just below hatze_q(1, x)
+    }
+  }
+  return 0.0;
+}
+
 }  // namespace ped::muscles

@@ -49,6 +49,16 @@ double hatze_q(const ActivationParameters& p, double gamma, double x);
 /// The γ that gives activity q at relative length x (inverse of hatze_q; q in [q0, 1)).
 double hatze_gamma_for(const ActivationParameters& p, double q, double x);
 
+/// The constant STIM [-] whose steady state gives the activity q [-] at the relative CE length x = l_CE/l_CE,opt:
+/// direct: q; zajac: the inverse of zajac_steady_state; hatze / modified_hatze: the steady γ = STIM with
+/// hatze_q(γ, x) = q (hatze_gamma_for). q at or below the resting activity gives 0; a q the dynamics cannot reach
+/// (Hatze: q >= hatze_q(1, x); Zajac: q - q0 >= 1) gives 1. Used to feed activation levels (the paper's Table 2)
+/// so that the steady activity equals the level.
+/// Closed form, no root finder: Zajac STIM = β_q·e/(1 - e·(1 - β_q)) with e = q - q0 (ehtm-spec §2.3); Hatze
+/// STIM = ((q - q0)/(1 - q))^(1/ν)/ρ(x) (ehtm-spec §2.1), ν = 3 for modified_hatze (pinned by validate(), as in
+/// hatze_q). A direct q outside [0, 1] is clamped to it.
+double stimulation_for_activation(const ActivationParameters& p, double q, double x);
+
 /// Activity at rest (STIM history 0): q0, except for direct activation where q follows STIM (0).
 inline double resting_q(const ActivationParameters& p) { return p.model == ActivationModel::direct ? 0.0 : p.q0; }
 

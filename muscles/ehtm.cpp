@@ -103,6 +103,29 @@ double Ehtm::k_see(double l_see) const {
   return k_.k_see_l;
 }
 
+double Ehtm::pee_energy(double l_ce) const {
+  if (l_ce <= k_.l_pee0) return 0.0;
+  const double d = l_ce - k_.l_pee0;
+  return k_.k_pee * pow_pee_(d) * d / (p_.nu_pee + 1.0);
+}
+
+double Ehtm::see_energy(double l_see) const {
+  if (l_see <= p_.l_see0) return 0.0;
+  if (l_see < k_.l_see_nll) {
+    const double d = l_see - p_.l_see0;
+    return k_.k_see_nl * pow_see_(d) * d / (k_.nu_see + 1.0);
+  }
+  // Linear part, integrated from a = max(l_SEE,nll, l_SEE,0). For a full EHTM a = l_SEE,nll > l_SEE,0 and the toe
+  // energy there is K_SEE,nl·(ΔU_SEE,nll·l_SEE,0)^(ν_SEE + 1)/(ν_SEE + 1) (= ΔF_SEE,0·ΔU_SEE,nll·l_SEE,0/(ν_SEE + 1)),
+  // written as the toe branch so that E_SEE is continuous to rounding. Without SEE constants (fibre-only sets:
+  // l_SEE,nll = K_SEE,l = 0) f_see is the constant ΔF_SEE,0 above l_SEE,0, and so is the integrand here.
+  const double d_nll = k_.l_see_nll - p_.l_see0;
+  const double e_nll = d_nll > 0.0 ? k_.k_see_nl * pow_see_(d_nll) * d_nll / (k_.nu_see + 1.0) : 0.0;
+  const double a = d_nll > 0.0 ? k_.l_see_nll : p_.l_see0;
+  const double s = l_see - a;
+  return e_nll + (p_.df_see0 + k_.k_see_l * (a - k_.l_see_nll)) * s + 0.5 * k_.k_see_l * s * s;
+}
+
 namespace {
 inline HillParameters hill_concentric(const EhtmParameters& p, double l_ce, double q, double fisom) {
   const double l_arel = (l_ce < p.l_ce_opt) ? 1.0 : fisom;

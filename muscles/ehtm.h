@@ -118,6 +118,13 @@ class Ehtm {
   double f_see(double l_see) const;
   /// dF_SEE/dl_SEE [N/m].
   double k_see(double l_see) const;
+  /// Elastic energy of the PEE at l_CE [J]: ∫ F_PEE dl from its slack length (0 when slack).
+  /// Closed form of the Haeufle et al. 2014 force law: E_PEE = K_PEE·(l_CE - l_PEE,0)^(ν_PEE + 1)/(ν_PEE + 1).
+  double pee_energy(double l_ce) const;
+  /// Elastic energy of the SEE at l_SEE [J]: ∫ F_SEE dl from l_SEE,0 (0 when slack), nonlinear toe then linear part.
+  /// Closed form of the Haeufle et al. 2014 force law: toe E_SEE = K_SEE,nl·(l_SEE - l_SEE,0)^(ν_SEE + 1)/(ν_SEE + 1);
+  /// above l_SEE,nll E_SEE = E_SEE(l_SEE,nll) + ΔF_SEE,0·s + K_SEE,l·s²/2 with s = l_SEE - l_SEE,nll.
+  double see_energy(double l_see) const;
   /// Concentric A_rel, B_rel at l_CE and activation q.
   HillParameters hill(double l_ce, double q) const;
   /// Eccentric replacements A_rel,e, B_rel,e (van Soest & Bobbert 1993 form as in Haeufle 2014).

@@ -87,6 +87,111 @@ TEST(Hatze, CalciumKineticsSteadyStateAndTimeConstant) {
   EXPECT_NEAR(gam, 1.0 - std::exp(-1.0), 1e-5);
 }
 
+// stimulation_for_activation: the constant STIM whose steady state is a given activity q.
+
+TEST(StimulationForActivation, ZajacRoundTripAndLimits) {
+  ActivationParameters p = zajac();
+  for (double beta : {0.5, 0.2, 1.0}) {
+    p.beta_q = beta;
+    for (double q : {2e-4, 0.01, 0.1, 0.3, 0.5, 0.9, 0.99, 1.0}) {
+      const double stim = stimulation_for_activation(p, q, 1.0);
+      EXPECT_GT(stim, 0.0);
+      EXPECT_LT(stim, 1.0);
+      EXPECT_NEAR(zajac_steady_state(p, stim), q, 1e-12) << "beta " << beta << " q " << q;
+      EXPECT_EQ(stimulation_for_activation(p, q, 0.6), stim);  // no length dependence
+    }
+  }
+  p = zajac();
+  // hand value: e = 0.3 - 1e-4, STIM = 0.5·e/(1 - 0.5·e) = 0.14995/0.85005
+  EXPECT_NEAR(stimulation_for_activation(p, 0.3, 1.0), 0.14995 / 0.85005, 1e-15);
+  // limits: at or below q0 -> 0; q - q0 >= 1 (the steady state at STIM = 1 is 1 + q0) -> 1
+  EXPECT_EQ(stimulation_for_activation(p, 1e-4, 1.0), 0.0);
+  EXPECT_EQ(stimulation_for_activation(p, 0.0, 1.0), 0.0);
+  EXPECT_EQ(stimulation_for_activation(p, -1.0, 1.0), 0.0);
+  EXPECT_EQ(stimulation_for_activation(p, 1.0001, 1.0), 1.0);
+  EXPECT_EQ(stimulation_for_activation(p, 1.5, 1.0), 1.0);
+}
+
+TEST(StimulationForActivation, HatzeRoundTripAtSeveralLengthsAndLimits) {
+  for (ActivationModel model : {ActivationModel::hatze, ActivationModel::modified_hatze}) {
+    ActivationParameters p = hatze();
+    p.model = model;
+    for (double x : {0.3, 0.6, 0.8, 1.0, 1.2, 1.4, 2.0}) {
+      const double q_max = hatze_q(p, 1.0, x);
+      for (double q : {0.006, 0.01, 0.05, 0.1, 0.3, 0.5, 0.7, 0.9, 0.95}) {
+        if (q >= q_max) {
+          EXPECT_EQ(stimulation_for_activation(p, q, x), 1.0) << "x " << x << " q " << q;
+          continue;
+        }
+        const double stim = stimulation_for_activation(p, q, x);
+        EXPECT_GT(stim, 0.0);
+        EXPECT_LT(stim, 1.0);
+        EXPECT_NEAR(hatze_q(p, stim, x), q, 1e-12) << to_string(model) << " x " << x << " q " << q;
+        EXPECT_NEAR(stim, hatze_gamma_for(p, q, x), 1e-14 * stim);
+      }
+      // limits: q <= q0 -> 0; q >= hatze_q(1, x) (unreachable: q < 1 for every γ <= 1) -> 1
+      EXPECT_EQ(stimulation_for_activation(p, 0.005, x), 0.0);
+      EXPECT_EQ(stimulation_for_activation(p, 0.0, x), 0.0);
+      EXPECT_EQ(stimulation_for_activation(p, q_max, x), 1.0) << x;
+      EXPECT_EQ(stimulation_for_activation(p, 1.0, x), 1.0);
+      EXPECT_EQ(stimulation_for_activation(p, 1.2, x), 1.0);
+    }
+    // short CE: ρ(0.3) = 7.2199·1.9/2.6·0.3 = 1.58282423, so γ = 1 saturates at hatze_q(1, 0.3) = 0.79961740;
+    // 0.9 is unreachable there but not at x = 0.6 (hatze_q(1, 0.6) = 0.97875173, spec table)
+    EXPECT_NEAR(hatze_q(p, 1.0, 0.3), 0.7996174025252, 1e-12);
+    EXPECT_EQ(stimulation_for_activation(p, 0.9, 0.3), 1.0);
+    EXPECT_EQ(stimulation_for_activation(p, 0.8, 0.3), 1.0);
+    EXPECT_LT(stimulation_for_activation(p, 0.799, 0.3), 1.0);
+    EXPECT_LT(stimulation_for_activation(p, 0.9, 0.6), 1.0);
+    // x <= 0: ρ = 0, only q0 is reachable
+    EXPECT_EQ(stimulation_for_activation(p, 0.1, 0.0), 1.0);
+  }
+  // Hatze with another ν (Günther 1997: ν = 2)
+  ActivationParameters p = hatze();
+  p.nu = 2.0;
+  for (double x : {0.8, 1.0, 1.3})
+    for (double q : {0.01, 0.2, 0.6, 0.9}) {
+      const double stim = stimulation_for_activation(p, q, x);
+      ASSERT_LT(stim, 1.0);
+      EXPECT_NEAR(hatze_q(p, stim, x), q, 1e-12) << "nu 2 x " << x << " q " << q;
+    }
+}
+
+TEST(StimulationForActivation, DirectIsTheIdentityOnZeroOne) {
+  ActivationParameters p;  // direct
+  EXPECT_EQ(stimulation_for_activation(p, 0.3, 1.0), 0.3);
+  EXPECT_EQ(stimulation_for_activation(p, 0.3, 0.5), 0.3);
+  EXPECT_EQ(stimulation_for_activation(p, 0.0, 1.0), 0.0);
+  EXPECT_EQ(stimulation_for_activation(p, -0.1, 1.0), 0.0);
+  EXPECT_EQ(stimulation_for_activation(p, 1.0, 1.0), 1.0);
+  EXPECT_EQ(stimulation_for_activation(p, 1.3, 1.0), 1.0);
+}
+
+// With Hatze dynamics a stimulation equal to the level gives a much higher activation.
+// Kistemaker 2006 constants (q0 0.005, m 11.3 1/s, c 1.37e-4 mol/l, η 5.27e4 l/mol, k 2.9, ν 3), x = 1:
+//   ρ(1) = c·η·(k - 1)/(k - 1)·1 = 7.2199,  ρ·γ = 7.2199·0.3 = 2.16597,  (ρ·γ)³ = 10.161488061808...,
+//   q = (q0 + (ρ·γ)³)/(1 + (ρ·γ)³) = 10.166488061808/11.161488061808 = 0.910854180509798.
+// So feeding STIM = 0.3 for a level of 0.3 gives q = 0.911 in the steady state. The stimulation that gives the
+// level is instead
+//   STIM = ((q - q0)/(1 - q))^(1/3)/ρ = (0.295/0.7)^(1/3)/7.2199 = 0.421428571...^(1/3)/7.2199 = 0.103842900367701,
+// about a third of 0.3.
+TEST(StimulationForActivation, HatzeStimulationEqualToTheLevelGivesAMuchHigherActivation) {
+  const ActivationParameters p = hatze();
+  const double rg = 1.37e-4 * 5.27e4 * 0.3;
+  const double r = rg * rg * rg;
+  const double q_formula = (0.005 + r) / (1.0 + r);
+  EXPECT_NEAR(q_formula, 0.910854180509798, 1e-12);
+  EXPECT_NEAR(hatze_q(p, 0.3, 1.0), 0.910854180509798, 1e-9);
+  EXPECT_NEAR(hatze_q(p, 0.3, 1.0), q_formula, 1e-14);
+  const double stim = stimulation_for_activation(p, 0.3, 1.0);
+  EXPECT_NEAR(stim, 0.103842900367701, 1e-9);
+  EXPECT_NEAR(stim, std::cbrt(0.295 / 0.7) / 7.2199, 1e-14);
+  EXPECT_LT(stim, 0.35 * 0.3);
+  EXPECT_NEAR(hatze_q(p, stim, 1.0), 0.3, 1e-12);
+  // Zajac (piglet constants) is milder but STIM = level still overshoots: q_ss(0.3) = 0.46163846 (table above).
+  EXPECT_NEAR(stimulation_for_activation(zajac(), zajac_steady_state(zajac(), 0.3), 1.0), 0.3, 1e-12);
+}
+
 TEST(ActivationParameters, ValidationMessages) {
   auto msg = [](const ActivationParameters& p) -> std::string {
     try {

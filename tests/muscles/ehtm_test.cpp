@@ -273,5 +273,87 @@ TEST(EhtmParameters, ValidationMessagesNameMuscleFieldConstraintAndValue) {
   EXPECT_EQ(message(haeufle2014()), "");
 }
 
+// --- elastic energies (closed forms of the Haeufle et al. 2014 force laws)
+
+
+// Central difference of the energy [N]; the energies are C² inside each range, so h² truncation and eps·E/h
+// rounding are both far below 1e-6 relative for h = 1e-7 m on stretches of a few mm.
+double central_difference(double (Ehtm::*energy)(double) const, const Ehtm& m, double l, double h = 1e-7) {
+  return ((m.*energy)(l + h) - (m.*energy)(l - h)) / (2.0 * h);
+}
+
+TEST(EhtmElasticEnergy, DerivativeIsTheForceInTheToeLinearAndPeeRanges) {
+  const Ehtm m(test::standard());
+  const double l0 = 0.182, L = 0.092;
+  const double lt = m.constants().l_see_nll;  // 0.189735 m
+  ASSERT_NEAR(lt, 1.0425 * l0, 1e-15);
+  // SEE toe (0 < strain < 0.0425) and linear part (strain > 0.0425), away from l_SEE,nll by more than h
+  for (double strain : {0.002, 0.01, 0.02, 0.03, 0.04, 0.042, 0.043, 0.05, 0.0595, 0.07, 0.1}) {
+    const double l = l0 * (1.0 + strain);
+    const double f = m.f_see(l);
+    ASSERT_GT(f, 0.0);
+    EXPECT_NEAR(central_difference(&Ehtm::see_energy, m, l), f, 1e-6 * f) << "SEE strain " << strain;
+  }
+  // PEE (slack below L_PEE,0·l_CE,opt = 0.0874 m)
+  for (double x : {0.96, 1.0, 1.1, 1.2, 1.45, 1.6, 1.8}) {
+    const double l = x * L;
+    const double f = m.f_pee(l);
+    ASSERT_GT(f, 0.0);
+    EXPECT_NEAR(central_difference(&Ehtm::pee_energy, m, l), f, 1e-6 * f) << "PEE x " << x;
+  }
+}
+
+TEST(EhtmElasticEnergy, HandValuesZeroWhenSlackAndContinuousAtTheToeEnd) {
+  const Ehtm m(test::standard());
+  const double l0 = 0.182, L = 0.092;
+  // slack: 0, also for a compressed ("negative") tendon and exactly at the slack lengths
+  EXPECT_EQ(m.see_energy(l0), 0.0);
+  EXPECT_EQ(m.see_energy(0.9 * l0), 0.0);
+  EXPECT_EQ(m.see_energy(-0.01), 0.0);
+  EXPECT_EQ(m.pee_energy(0.95 * L), 0.0);
+  EXPECT_EQ(m.pee_energy(0.8 * L), 0.0);
+  EXPECT_EQ(m.pee_energy(0.0), 0.0);
+  EXPECT_GT(m.see_energy(l0 * (1 + 1e-6)), 0.0);
+  EXPECT_GT(m.pee_energy(0.95 * L * (1 + 1e-6)), 0.0);
+  // At l_SEE,nll: E = ΔF_SEE,0·ΔU_SEE,nll·l_SEE,0/(ν_SEE + 1) = 568·0.007735/3.5 = 1.25528 J
+  const double lt = m.constants().l_see_nll;
+  EXPECT_NEAR(m.see_energy(lt), 1.25528, 1e-12);
+  EXPECT_NEAR(m.see_energy(std::nextafter(lt, 0.0)), 1.25528, 1e-12);  // last point of the toe branch
+  for (double d : {1e-12, 1e-10, 1e-8}) {
+    EXPECT_NEAR(m.see_energy(lt - d), m.see_energy(lt), 1e-9 * 1.25528 + 568.0 * d * 1.0001) << d;
+    EXPECT_NEAR(m.see_energy(lt + d), m.see_energy(lt), 1e-9 * 1.25528 + 568.0 * d * 1.0001) << d;
+    // the jump across l_SEE,nll is the force times the step (no offset between the branches)
+    EXPECT_NEAR(m.see_energy(lt + d) - m.see_energy(lt - d), 2.0 * d * 568.0, 1e-12 + 1e-3 * d * 568.0) << d;
+  }
+  // linear part at strain 0.0595 (s = ΔU_SEE,l·l_SEE,0 = 0.003094 m, K_SEE,l·s = ΔF_SEE,0):
+  // E = 1.25528 + 568·s + 568·s/2 = 1.25528 + 2.636088 = 3.891368 J
+  EXPECT_NEAR(m.see_energy(l0 * 1.0595), 3.891368, 1e-12);
+  // PEE at its reference length (1 + ΔW_des)·l_CE,opt, where F_PEE = 2·F_max = 2840 N:
+  // E = 2840 N·(1.45 - 0.95)·0.092 m/3.5 = 37.325714285714... J
+  EXPECT_NEAR(m.pee_energy(1.45 * L), 2840.0 * 0.046 / 3.5, 1e-10);
+}
+
+TEST(EhtmElasticEnergy, EqualsTheQuadratureOfTheForce) {
+  const Ehtm m(test::standard());
+  auto simpson = [&](double (Ehtm::*force)(double) const, double a, double b) {
+    const int n = 2000;
+    const double h = (b - a) / n;
+    double s = (m.*force)(a) + (m.*force)(b);
+    for (int i = 1; i < n; ++i) s += (i % 2 ? 4.0 : 2.0) * (m.*force)(a + i * h);
+    return s * h / 3.0;
+  };
+  const double l0 = 0.182, lt = m.constants().l_see_nll, L = 0.092;
+  for (double strain : {0.02, 0.0425, 0.07}) {
+    const double l = l0 * (1.0 + strain);
+    const double e = l <= lt ? simpson(&Ehtm::f_see, l0, l)
+                             : simpson(&Ehtm::f_see, l0, lt) + simpson(&Ehtm::f_see, lt, l);
+    EXPECT_NEAR(m.see_energy(l), e, 1e-9 * e) << strain;
+  }
+  for (double x : {1.0, 1.45, 1.8}) {
+    const double e = simpson(&Ehtm::f_pee, 0.95 * L, x * L);
+    EXPECT_NEAR(m.pee_energy(x * L), e, 1e-9 * e) << x;
+  }
+}
+
 }  // namespace
 }  // namespace ped::muscles

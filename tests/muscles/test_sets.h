@@ -33,6 +33,21 @@ inline EhtmParameters haeufle2014() {
   return p;
 }
 
+/// The "standard" set, data/muscles/sets/standard.yaml, written out (test_sets.h style: the test does not read
+/// the data file).
+inline EhtmParameters standard() {
+  EhtmParameters p = haeufle2014();
+  p.name = "standard";
+  p.dw_des = 0.45;
+  p.dw_asc = 0.45;
+  p.a_rel0 = 0.2;
+  p.b_rel0 = 2.0;
+  p.l_pee0 = 0.95;
+  p.l_see0 = 0.182;
+  p.df_see0 = 568.0;
+  return p;
+}
+
 /// Günther 2007 piglet muscle (Kleinbach 2017 card matpiglet.k).
 inline EhtmParameters piglet() {
   EhtmParameters p;
