@@ -8,3 +8,5 @@ ped_module(NAME bodies
 add_subdirectory(paths)
 # Soft 3D leg-muscle volumes (issue 5): meshing, materials, strands, stable step.
 add_subdirectory(soft)
+# 1D active muscles on the rigid bones (issue 12).
+add_subdirectory(lines)

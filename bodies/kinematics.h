@@ -5,6 +5,7 @@
 // coordinates zero). Rotations are composed intrinsically: R = R(a1, q1) R(a2, q2) R(a3, q3).
 #pragma once
 
+#include <algorithm>
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
@@ -30,6 +31,14 @@ struct Pose {
   }
   Mat3 R() const { return q.toRotationMatrix(); }
 };
+
+/// Distance [m] from point x to the segment a-b (to the nearer end beyond it).
+inline double point_segment_distance(const Vec3& x, const Vec3& a, const Vec3& b) {
+  const Vec3 d = b - a;
+  const double l2 = d.squaredNorm();
+  const double s = l2 > 0.0 ? std::clamp((x - a).dot(d) / l2, 0.0, 1.0) : 0.0;
+  return (x - (a + s * d)).norm();
+}
 
 /// Rotation by angle [rad] about a unit axis.
 inline Quat axis_angle(const Vec3& axis, double angle) { return Quat(Eigen::AngleAxisd(angle, axis.normalized())); }

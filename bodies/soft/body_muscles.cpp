@@ -12,13 +12,6 @@ namespace ped::bodies::soft {
 
 namespace {
 
-double point_segment_distance(const Vec3& x, const Vec3& a, const Vec3& b) {
-  const Vec3 d = b - a;
-  const double l2 = d.squaredNorm();
-  const double s = l2 > 0.0 ? std::clamp((x - a).dot(d) / l2, 0.0, 1.0) : 0.0;
-  return (x - (a + s * d)).norm();
-}
-
 const Segment& seg(const BodyModel& m, const std::string& name) { return m.segment(name); }
 
 /// Reference position (body-model frame) of a segment's frame origin.

@@ -23,6 +23,22 @@ MeshSettings read_mesh_settings(const config::Value& node, const MeshSettings& d
 
 namespace {
 
+ActiveModelData read_active_model(const config::Value& a) {
+  ActiveModelData d;
+  d.parameter_set = a["parameter_set"].string_or(d.parameter_set);
+  d.df_see0_per_f_max = a["df_see0_per_f_max"].number_or(d.df_see0_per_f_max, config::Range{0.0, 10.0, true, false, ""});
+  const config::Value act = a["activation"];
+  d.q0 = act["q0"].number_or(d.q0, config::between(0.0, 0.5));
+  d.m = act["m_per_s"].number_or(d.m, config::positive("1/s"));
+  d.c = act["c_mol_per_l"].number_or(d.c, config::positive("mol/l"));
+  d.eta = act["eta_l_per_mol"].number_or(d.eta, config::positive("l/mol"));
+  d.k = act["k"].number_or(d.k, config::Range{1.0, 100.0, true, false, ""});
+  d.nu = act["nu"].number_or(d.nu, config::positive(""));
+  d.tau_q = act["tau_q_s"].number_or(d.tau_q, config::positive("s"));
+  d.beta_q = act["beta_q"].number_or(d.beta_q, config::Range{0.0, 1.0, true, false, ""});
+  return d;
+}
+
 std::vector<MuscleSpec> read_muscles(const config::Value& root, ShapeSettings& shape, MeshSettings& mesh) {
   const config::Value sh = root["shape"];
   shape.specific_tension = 1e4 * sh["specific_tension_N_per_cm2"].number(config::positive("N/cm^2"), 60.0);
@@ -70,6 +86,7 @@ MuscleLibrary load_muscle_library(const std::string& dir) {
   {
     auto doc = config::Document::load(dir + "/muscles.yaml");
     lib.muscles = read_muscles(doc.root(), lib.shape, lib.mesh);
+    lib.active = read_active_model(doc.root()["active_model"]);
     doc.finish();
   }
   lib.materials = load_tissue_materials(dir + "/materials.yaml");

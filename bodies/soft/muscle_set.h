@@ -20,6 +20,21 @@ namespace ped::bodies::soft {
 // The OpenSim reader, the AM50 mapping and the wrapping live in bodies/paths (shared with the 1D muscles).
 using namespace ped::bodies::paths;
 
+/// The active muscle model of the body's muscles (muscles.yaml active_model): the EHTM parameter set and the
+/// activation constants shared by the 1D lines (bodies/lines) and, later, the hybrid fibres.
+struct ActiveModelData {
+  std::string parameter_set = "standard";  ///< data/muscles/sets/<name>.yaml: the EHTM constants not scaled per muscle
+  double df_see0_per_f_max = 0.4;          ///< ΔF_SEE,0 / F_max [-]
+  double q0 = 0.005;        ///< q0 [-]: resting activity
+  double m = 11.3;          ///< m [1/s]: Hatze Ca2+ rate constant
+  double c = 1.37e-4;       ///< c [mol/l]: Hatze constant
+  double eta = 5.27e4;      ///< η [l/mol]: Hatze constant
+  double k = 2.9;           ///< k [-]: Hatze length-dependence constant
+  double nu = 3.0;          ///< ν [-]: Hatze exponent
+  double tau_q = 0.025;     ///< τ_q [s]: Zajac rise time constant
+  double beta_q = 0.5;      ///< β_q [-]: Zajac τ_q / τ_fall
+};
+
 /// Everything read from the muscles data directory, validated once.
 struct MuscleLibrary {
   std::string directory;
@@ -30,6 +45,7 @@ struct MuscleLibrary {
   ShapeSettings shape;
   MeshSettings mesh;               ///< defaults (muscles.yaml mesh)
   TissueMaterials materials;
+  ActiveModelData active;
 };
 
 /// PED_DATA_DIR "/bodies/am50/muscles".

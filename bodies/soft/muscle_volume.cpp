@@ -5,11 +5,14 @@
 #include <limits>
 #include <numbers>
 
+#include "bodies/kinematics.h"
 #include "bodies/soft/centerline.h"
 #include "bodies/paths/wrap.h"
 #include "engine/core/error.h"
 
 namespace ped::bodies::soft {
+
+using paths::Pose;  // not bodies::Pose (kinematics.h, included for point_segment_distance)
 
 std::string_view to_string(Zone z) {
   switch (z) {
@@ -59,13 +62,6 @@ namespace {
 std::string suffix(char side) { return side == 'r' ? "_r" : "_l"; }
 
 PathSpec path_spec(const MuscleSpec& s) { return {s.name, s.osim, s.end_body}; }
-
-double point_segment_distance(const Vec3& x, const Vec3& a, const Vec3& b) {
-  const Vec3 d = b - a;
-  const double L2 = d.squaredNorm();
-  const double u = L2 > 0.0 ? std::clamp((x - a).dot(d) / L2, 0.0, 1.0) : 0.0;
-  return (x - (a + u * d)).norm();
-}
 
 void check_spec(const MuscleSpec& s) {
   require(s.proximal_tendon_share >= 0.0 && s.proximal_tendon_share <= 1.0, "muscle '" + s.name + "'",

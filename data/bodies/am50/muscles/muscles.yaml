@@ -33,6 +33,27 @@ mesh:
   cross_section_cells: 3
   wrap: true              # wrap the paths over Rajagopal's wrap cylinders (bodies/paths/wrap.h)
 
+# The active model of these muscles (the 1D lines of bodies/lines and, later, the hybrid fibres): the EHTM of
+# Haeufle et al. 2014 with the Haeufle group's standard parameter set (data/muscles/sets/standard.yaml) for every
+# constant not scaled per muscle, and per muscle the AM50-scaled F_max, l_CE,opt, l_SEE,0 and PCSA of its path
+# (bodies/paths/muscle_path.h) with the standard set's rule dF_SEE,0 = 0.4 F_max.
+# Activation constants (muscles/activation.h): Hatze as Kistemaker et al. 2006 (J Neurophysiol 95:2898, p.2908;
+# ehtm-spec.md §2.1): q0 0.005, m 11.3 1/s, c 1.37e-4 mol/l, eta 5.27e4 l/mol, k 2.9, nu 3 [S]; Zajac
+# tau_q 0.025 s, beta_q 0.5 as Kleinbach et al. 2017's piglet (ehtm-spec.md §2.3; generic human values are
+# UNCONFIRMED, OpenSim uses 10/40 ms).
+active_model:
+  parameter_set: standard
+  df_see0_per_f_max: 0.4
+  activation:
+    q0: 0.005
+    m_per_s: 11.3
+    c_mol_per_l: 1.37e-4
+    eta_l_per_mol: 5.27e4
+    k: 2.9
+    nu: 3
+    tau_q_s: 0.025
+    beta_q: 0.5
+
 # Per muscle (right side; the left side uses the model's *_l muscle and mirrors major_axis):
 #   osim: OpenSim muscle name without _r/_l
 #   active: false = passive bulk (strands generated, not driven)
