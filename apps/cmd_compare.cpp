@@ -66,7 +66,7 @@ void add_compare_command(CLI::App& app, Registry& reg) {
       "compare", "Run one scenario once per muscle model or variant, side by side (comparison.json, comparison.html)");
   sub->add_option("scenario", args->scenario, "Scenario file (YAML), e.g. scenarios/paper-fcr-20kmh.yaml")->required();
   sub->add_option("--models", args->models,
-                  "Muscle models, comma-separated: passive (1d and hybrid: not in this version) [passive when no "
+                  "Muscle models, comma-separated: passive, 1d (hybrid: not in this version) [passive when no "
                   "--variant is given]")
       ->type_name("LIST");
   sub->add_option("--variant", args->variants,

@@ -71,7 +71,7 @@ CompareVariant parse_variant(const std::string& v) {
 }  // namespace
 
 const std::vector<std::string>& available_models() {
-  static const std::vector<std::string> models{"passive"};
+  static const std::vector<std::string> models{"passive", "1d"};
   return models;
 }
 
@@ -80,7 +80,7 @@ std::vector<CompareVariant> parse_variants(const std::vector<std::string>& model
   std::vector<std::string> refused;
   for (const auto& list : models)
     for (const auto& m : split(list, ',')) {
-      if (m == "1d" || m == "hybrid") {
+      if (m == "hybrid") {
         refused.push_back(m);
         continue;
       }

@@ -22,6 +22,10 @@ body:
     cross_section_cells: 2
 muscles:
   representation: passive
+  # With --set muscles.representation=1d (or `pedimpact compare ... --models passive,1d`): the leg muscles of both
+  # legs as 1D EHTM lines at the paper's Table 2 activation levels, as the paper's active impact runs are fed.
+  activation:
+    file: paper_table2_swing
 vehicle:
   type: fcr
   speed_kmh: 20

@@ -5,6 +5,8 @@
 //   joints.csv        t_s, joint coordinates [deg | m], included knee and hip angles [deg]
 //   timeseries.csv    t_s, head COG acceleration [m/s^2, g], whole-body COM [m], section loads [N, N·m],
 //                     contact force per vehicle zone [N], energy audit [J]
+//   muscles.csv       t_s, per 1D muscle: stim, activation [-], l_MTC, l_CE [m], v_MTC [m/s], F_MTC, F_CE, F_PEE,
+//                     F_SEE [N] (muscles.representation: 1d)
 #pragma once
 
 #include <memory>
@@ -12,6 +14,7 @@
 #include <vector>
 
 #include "scenarios/recorder.h"
+#include "scenarios/sim_muscles.h"
 
 namespace ped::scenarios {
 
@@ -33,6 +36,12 @@ std::unique_ptr<Recorder> section_recorder(const Sim& sim);
 std::unique_ptr<Recorder> vehicle_recorder(const Sim& sim);
 /// The energy audit (energy_*_J columns and the residual); built at t0, before the first step.
 std::unique_ptr<Recorder> energy_audit(const Sim& sim);
+/// The 1D muscles (muscles.csv: per muscle stim, activation, l_MTC, v_MTC, l_CE, F_MTC, F_CE, F_PEE, F_SEE) and
+/// their peaks; only with Sim::muscles.
+std::unique_ptr<Recorder> muscle_recorder(const Sim& sim);
+/// The gait swing (body.hip_fixed runs): time to the paper's 177 deg included knee angle, largest included knee
+/// and hip angles of the swing leg (the struck side).
+std::unique_ptr<Recorder> swing_recorder(const Sim& sim);
 /// Kinematic snapshots at the output samples nearest to `times_s` (the paper's Appendix 1).
 std::unique_ptr<Recorder> snapshot_recorder(const Sim& sim, std::vector<double> times_s);
 /// The ParaView series (output.vtk) in `dir`/vtk: bones and soft muscle volumes, every 1/vtk_sample_rate_hz.

@@ -130,6 +130,29 @@ struct RunTraces {
   std::vector<Snapshot> snapshots;
 };
 
+/// The 1D muscles of a run (muscles.representation: 1d).
+struct MuscleFacts {
+  struct Muscle {
+    std::string name;           ///< e.g. "soleus_r"
+    bool active = false;
+    double f_mtc_max_N = 0.0;   ///< peak F_MTC over the samples [N]
+    double activation_max = 0.0;///< peak activity q [-]
+    double stim_max = 0.0;      ///< peak STIM [-]
+  };
+  std::vector<Muscle> muscles;
+  double ce_work_J = 0.0;       ///< the CEs' work since t0 [J] (energy put in by the muscles)
+  std::string activation_dynamics, controller;
+  double stable_step_s = 0.0;   ///< explicit-stable step of the attachments (plan) [s]
+  std::string stable_step_at;   ///< the piece that sets it
+  int substeps = 1;             ///< dt_s / the world's step
+};
+
+/// The gait swing (body.hip_fixed runs): the swing leg (the struck side) against the paper's 177 deg (Figure 10).
+struct SwingFacts {
+  std::optional<double> time_to_177_s;  ///< first time the included knee angle reaches 177 deg [s]
+  double knee_included_max_deg = 0.0, hip_included_max_deg = 0.0;
+};
+
 struct RunResult {
   std::string scenario;          ///< the scenario's name
   std::string scenario_file;     ///< the file it came from
@@ -143,6 +166,8 @@ struct RunResult {
   std::optional<HeadFacts> head;
   std::optional<VehicleFacts> vehicle;
   BoneFacts bones;
+  std::optional<MuscleFacts> muscles;
+  std::optional<SwingFacts> swing;
   std::vector<std::string> warnings;
   RunTraces traces;
 };

@@ -93,7 +93,7 @@ void put_facts(const Sim& sim, const Health& health, RunResult& r) {
   f.body_segments = sim.body.model.segments.size();
   f.body_mass_kg = sim.body_mass_kg();
   f.bone_mass_kg = sim.body.model.total_mass();
-  f.muscles = to_string(s.muscles);
+  f.muscles = to_string(s.muscles.representation);
   f.body_posture = s.body.posture;
   f.struck_side = s.body.struck_right ? "right" : "left";
   if (!sim.soft_plan) return;
@@ -131,6 +131,8 @@ void add_run_recorders(Recorders& recorders, const Sim& sim, const std::string& 
   recorders.add(section_recorder(sim));
   if (sim.vehicle) recorders.add(vehicle_recorder(sim));
   recorders.add(energy_audit(sim));
+  if (sim.muscles) recorders.add(muscle_recorder(sim));
+  if (sim.scenario.body.hip_fixed) recorders.add(swing_recorder(sim));
   recorders.add(snapshot_recorder(sim, {0.0, 0.100, 0.200, 0.250}));
   if (!dir.empty() && sim.scenario.output.vtk) recorders.add(vtk_recorder(sim, dir, log));
 }

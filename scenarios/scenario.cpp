@@ -21,10 +21,7 @@ std::string to_string(MuscleRepresentation m) {
   return "?";
 }
 
-namespace {
-
-/// The stems of the *.yaml files in `dir`, sorted (the data decides what may be named).
-std::vector<std::string> yaml_stems(const fs::path& dir) {
+std::vector<std::string> detail::yaml_stems(const std::string& dir) {
   std::vector<std::string> out;
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) return out;
@@ -33,6 +30,8 @@ std::vector<std::string> yaml_stems(const fs::path& dir) {
   std::sort(out.begin(), out.end());
   return out;
 }
+
+namespace {
 
 /// The sub-folders of `dir` that hold `marker` (e.g. the body models: folders with a body.yaml).
 std::vector<std::string> model_dirs(const fs::path& dir, const std::string& marker) {
@@ -48,7 +47,7 @@ std::vector<std::string> model_dirs(const fs::path& dir, const std::string& mark
 /// A choice among data files (or model folders); reports a clear error when the folder has none.
 std::string data_choice(const cfg::Value& v, const fs::path& dir, const std::string& fallback, bool required,
                         const std::string& folder_marker = "") {
-  const auto options = folder_marker.empty() ? yaml_stems(dir) : model_dirs(dir, folder_marker);
+  const auto options = folder_marker.empty() ? detail::yaml_stems(dir.string()) : model_dirs(dir, folder_marker);
   if (options.empty()) {
     if (v.present() || required) v.error(fmt::format("no data files found in {} to choose from", dir.string()));
     return v.present() ? v.string() : fallback;
@@ -96,15 +95,8 @@ Scenario parse_scenario(const std::string& text, const std::string& name, const 
   s.body.hip_fixed = body["hip_fixed"].boolean_or(false);
   s.body.posture_hold = body["posture_hold"].boolean_or(false);
 
-  auto mus = root["muscles"]["representation"];
-  const std::string rep = mus.choice_or("passive", {"passive", "1d", "hybrid"});
-  s.muscles = rep == "1d" ? MuscleRepresentation::one_d
-              : rep == "hybrid" ? MuscleRepresentation::hybrid
-                                : MuscleRepresentation::passive;
-  if (s.muscles != MuscleRepresentation::passive)
-    mus.error(fmt::format("'{}' is not available in this version yet (active muscles in the body come with a later "
-                          "release); use passive",
-                          rep));
+  // muscles.* (scenario_muscles.cpp): read and checked whatever the representation.
+  s.muscles = detail::read_muscles(doc, root["muscles"], s.body.model, data_dir);
 
   auto veh = root["vehicle"];
   if (veh.present()) {

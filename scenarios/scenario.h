@@ -11,8 +11,35 @@
 //                                                  data/bodies/am50/muscles/muscles.yaml mesh)
 //     hip_fixed: true | false                    [false]  pelvis fixed to the world (gait rigs)
 //     posture_hold: true | false                 [false]  PD hold of the initial posture (stand-in for tone)
-//   muscles:
-//     representation: passive | 1d | hybrid      [passive]
+//   muscles:                                     (scenario_muscles.cpp; every key below is read and checked also
+//                                                  with passive, where only representation has an effect)
+//     representation: passive | 1d | hybrid      [passive]  1d: active 1D Hill-type muscles (both backends, with
+//                                                  or without body.soft_muscles); hybrid is refused (later release)
+//     activation_dynamics: hatze | modified_hatze | zajac | direct   [hatze]  STIM -> q (muscles/activation.h)
+//     activation:                                (optional) activation levels q [-], not stimulations
+//       file: <file in data/muscles/activations/ without .yaml>   (optional; e.g. paper_table2_swing) its levels
+//                                                  first, then the keys below override them name by name
+//       default: level in [0, 1]                 [0]  level of the active muscles not named
+//       <muscle>: level in [0, 1] | [[t_s, level], ...]   a constant, or a table: >= 1 row of 2 numbers, t_s >= 0
+//                                                  strictly increasing, level in [0, 1], piecewise linear, held
+//                                                  outside. <muscle>: a key of the muscles: map of
+//                                                  data/bodies/<model>/muscles/muscles.yaml (both sides), or it with
+//                                                  _r / _l (that side only; wins over the plain name)
+//     active: [<muscle>, ...]                    [all]  muscles driven by the controller (names as above, no
+//                                                  duplicates); the others get STIM 0
+//     controller:                                (muscles/controller.h)
+//       type: open_loop | lambda | hybrid | reflex   [open_loop]
+//       k_p: >= 0                                [0]     length gain [-] (lambda, hybrid)
+//       k_d_s: >= 0                              [0]     velocity gain [s] (lambda, hybrid)
+//       delay_s: >= 0                            [0]     feedback delay (lambda, hybrid, reflex)
+//       switch_time_s: >= 0                      [0]     start of the feedback (lambda, hybrid) / reference time
+//                                                        of the reflex (reflex)
+//       threshold: > 0                           [0.05]  reflex strain threshold [-] (reflex)
+//       lambda_rel: > 0                          [1]     target CE length / l_CE(t = 0) [-] (lambda, hybrid)
+//       A key the type does not use is an error; lambda and hybrid need k_p > 0 or k_d_s > 0.
+//   activation file data/muscles/activations/<name>.yaml: name: <the file name> (required),
+//     quantity: activation (required, the only value), description: text (optional),
+//     levels: { <muscle>: level | [[t_s, level], ...], ... } (required; names and values as above)
 //   vehicle:                                     (absent: no vehicle)
 //     type: <file in data/vehicles/ without .yaml>
 //     speed_kmh: > 0
@@ -35,11 +62,20 @@
 //     vtk_sample_rate_hz: > 0                    [200]    frames per second of simulated time in vtk/
 #pragma once
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "engine/api/world.h"
+#include "muscles/activation.h"
+#include "muscles/controller.h"
+#include "muscles/curve.h"
+
+namespace ped::config {
+class Document;
+class Value;
+}  // namespace ped::config
 
 namespace ped::scenarios {
 
@@ -49,6 +85,36 @@ enum class MuscleRepresentation { passive, one_d, hybrid };
 struct MuscleMesh {
   std::optional<int> elements_per_length;  ///< tetrahedral cells along a muscle's length [-]
   std::optional<int> cross_section_cells;  ///< cells across the cross-section (each direction) [-]
+};
+
+/// The body-level controller of the 1D muscles (muscles/controller.h; Kleinbach et al. 2017, Martynenko et al.
+/// 2023). open_loop: STIM from the activation levels; lambda / hybrid / reflex: the muscle's own feedback on its
+/// delayed CE length with the open loop as baseline (hybrid, reflex) or before switch_time (lambda).
+struct MuscleControllerSpec {
+  muscles::ControllerKind kind = muscles::ControllerKind::open_loop;
+  double k_p = 0.0;            ///< k_p [-] (lambda, hybrid): length gain, >= 0
+  double k_d = 0.0;            ///< k_d [s] (lambda, hybrid): velocity gain, >= 0
+  double delay_s = 0.0;        ///< τ_d [s]: feedback delay, >= 0
+  double switch_time_s = 0.0;  ///< [s]: start of the feedback (lambda, hybrid) / t_PreSim of the reflex, >= 0
+  double threshold = 0.05;     ///< reflex strain threshold [-], > 0
+  double lambda_rel = 1.0;     ///< λ / l_CE(t = 0) [-] (lambda, hybrid): the target CE length relative to the start, > 0
+};
+
+/// The muscles of the body (muscles.* keys). Muscle names are those of data/bodies/<model>/muscles/muscles.yaml,
+/// either plain (both sides) or with the side suffix _r / _l (that side only; it wins over the plain name).
+struct MusclesSpec {
+  MuscleRepresentation representation = MuscleRepresentation::passive;
+  /// Activation dynamics (STIM -> q) of every muscle [hatze] (muscles/activation.h).
+  muscles::ActivationModel dynamics = muscles::ActivationModel::hatze;
+  /// Activation levels q [-] in [0, 1], the steady activity each muscle is fed to reach (the stimulation is
+  /// derived from the level through the activation dynamics' steady state): per muscle name a constant or a
+  /// [[t_s, level], ...] table (piecewise linear), from the activation file and then the scenario's own keys.
+  std::map<std::string, muscles::Curve> levels;
+  double default_level = 0.0;  ///< level of the active muscles not named [-]
+  std::string activation_file; ///< data/muscles/activations/<name>.yaml it came from ("" none)
+  /// Muscles driven by the controller (names as above); absent: all. The others stay passive (STIM 0).
+  std::optional<std::vector<std::string>> active;
+  MuscleControllerSpec controller;
 };
 
 struct BodySpec {
@@ -93,7 +159,7 @@ struct Scenario {
   std::string source;        ///< the file it came from
   std::string resolved_yaml; ///< the file with --set overrides applied (written into summary.json)
   BodySpec body;
-  MuscleRepresentation muscles = MuscleRepresentation::passive;
+  MusclesSpec muscles;
   std::optional<VehicleSpec> vehicle;
   SimulationSpec simulation;
   double ground_friction = 0.3;
@@ -109,5 +175,14 @@ Scenario parse_scenario(const std::string& text, const std::string& name, const 
                         const std::string& data_dir = PED_DATA_DIR);
 
 std::string to_string(MuscleRepresentation m);
+
+namespace detail {
+/// The stems of the *.yaml files in `dir`, sorted (the data decides what may be named); none if it is absent.
+std::vector<std::string> yaml_stems(const std::string& dir);
+/// Reads and checks the muscles.* keys (scenario_muscles.cpp); every problem is recorded in `doc` (those of an
+/// activation file with that file's line and column). `body_model` names data/bodies/<model>/muscles/muscles.yaml.
+MusclesSpec read_muscles(config::Document& doc, const config::Value& muscles, const std::string& body_model,
+                         const std::string& data_dir);
+}  // namespace detail
 
 }  // namespace ped::scenarios

@@ -9,6 +9,7 @@
 #include "engine/core/error.h"
 #include "engine/core/units.h"
 #include "scenarios/placement.h"
+#include "scenarios/sim_muscles.h"
 #include "vehicles/model.h"
 
 namespace ped::scenarios {
@@ -27,11 +28,10 @@ std::vector<bodies::Pose> initial_poses(const Sim& sim, const bodies::BodyModel&
 
 /// Stage 2: the soft leg muscles' plan (issue 5), built in the posture of t = 0 with their mass taken out of the
 /// bones; the world's sub-step is raised so that every soft body is stable.
-void plan_soft_legs(Sim& sim, const bodies::BodyModel& model, const std::vector<bodies::Pose>& poses0,
-                    spdlog::logger& log) {
+void plan_soft_legs(Sim& sim, const bodies::soft::MuscleLibrary& lib, const bodies::BodyModel& model,
+                    const std::vector<bodies::Pose>& poses0, spdlog::logger& log) {
   const Scenario& s = sim.scenario;
   const double dt = sim.settings.dt;
-  const auto lib = bodies::soft::load_muscle_library((fs::path(sim.data_dir) / "bodies" / s.body.model / "muscles").string());
   bodies::soft::MeshSettings mesh = lib.mesh;
   if (s.body.muscle_mesh.elements_per_length) mesh.elements_per_length = *s.body.muscle_mesh.elements_per_length;
   if (s.body.muscle_mesh.cross_section_cells) mesh.cross_section_cells = *s.body.muscle_mesh.cross_section_cells;
@@ -49,6 +49,7 @@ void plan_soft_legs(Sim& sim, const bodies::BodyModel& model, const std::vector<
   sim.settings.bullet_deformable_world = true;
 }
 
+/// Stage 2b (muscles.representation: 1d): the 1D muscles' plan, sim_muscles.h.
 /// Stage 3: the world, its ground, the assembled body and the soft legs in it.
 void make_world(Sim& sim, const bodies::BodyModel& model, const std::vector<bodies::Pose>& poses0, spdlog::logger& log) {
   const Scenario& s = sim.scenario;
@@ -106,7 +107,8 @@ std::unique_ptr<vehicles::Vehicle> make_vehicle(Sim& sim, spdlog::logger& log) {
   return car;
 }
 
-/// Stage 5: the force elements, in the order they apply their loads: passive joints, ligaments, tethers, vehicle.
+/// Stage 5: the force elements, in the order they apply their loads: passive joints, ligaments, tethers, muscles,
+/// vehicle.
 void make_elements(Sim& sim, spdlog::logger& log) {
   sim.elements.push_back(std::make_unique<bodies::PassiveJoints>(*sim.world, sim.body));
   sim.elements.push_back(std::make_unique<bodies::Ligaments>(sim.body));
@@ -119,6 +121,7 @@ void make_elements(Sim& sim, spdlog::logger& log) {
              sim.soft.anchors, tethers->tethers().links.size(), plan.tether_frequency_hz, plan.tether_damping_ratio);
     sim.elements.push_back(std::move(tethers));
   }
+  if (sim.line_plan) sim.elements.push_back(make_line_muscles(sim, log));
   if (sim.scenario.vehicle) sim.elements.push_back(make_vehicle(sim, log));
 }
 
@@ -136,7 +139,12 @@ std::unique_ptr<Sim> build_sim(const Scenario& s, const std::string& data_dir, s
 
   const bodies::BodyModel model = bodies::load_body_model((fs::path(data_dir) / "bodies" / s.body.model).string());
   const std::vector<bodies::Pose> poses0 = initial_poses(*sim, model);
-  if (s.body.soft_muscles) plan_soft_legs(*sim, model, poses0, log);
+  std::optional<bodies::soft::MuscleLibrary> lib;
+  const bool lines = s.muscles.representation == MuscleRepresentation::one_d;
+  if (s.body.soft_muscles || lines)
+    lib = bodies::soft::load_muscle_library((fs::path(data_dir) / "bodies" / s.body.model / "muscles").string());
+  if (s.body.soft_muscles) plan_soft_legs(*sim, *lib, model, poses0, log);
+  if (lines) plan_line_muscles(*sim, *lib, sim->soft_plan ? sim->soft_plan->model : model, poses0, log);
   make_world(*sim, model, poses0, log);
   make_elements(*sim, log);
   return sim;

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "bodies/assemble.h"
+#include "bodies/lines/muscle_lines.h"
 #include "bodies/model.h"
 #include "bodies/passive_joints.h"
 #include "bodies/soft/body_muscles.h"
@@ -59,7 +60,12 @@ struct Sim {
   bodies::soft::SoftLegs soft;
   engine::BodyId head;  ///< the head segment's body (HIC)
   std::optional<SimVehicle> vehicle;
-  /// Applied in this order every step (passive joints, ligaments, tethers, vehicle).
+  /// The 1D muscles (muscles.representation: 1d): their plan, the SUNDIALS context of this world's muscles
+  /// (declared before `elements`, so it outlives them) and the element (owned by `elements`).
+  std::optional<bodies::lines::LinePlan> line_plan;
+  std::unique_ptr<muscles::MuscleIntegratorContext> muscle_context;
+  bodies::lines::MuscleLines* muscles = nullptr;
+  /// Applied in this order every step (passive joints, ligaments, tethers, muscles, vehicle).
   std::vector<std::unique_ptr<engine::ForceElement>> elements;
   Controller controller;  ///< empty: no actuator
   Controls controls;

@@ -122,6 +122,26 @@ void put_bones(const BoneFacts& b, json& sm) {
   sm["knee_shear_max_m"] = opt(b.knee_shear_max_m);
 }
 
+void put_muscles(const MuscleFacts& m, json& sm) {
+  json per = json::object();
+  for (const auto& x : m.muscles)
+    per[x.name] = {{"active", x.active}, {"F_MTC_max_N", x.f_mtc_max_N}, {"activation_max", x.activation_max},
+                   {"stim_max", x.stim_max}};
+  sm["muscles_1d"] = {{"muscles", per},
+                      {"ce_work_J", m.ce_work_J},
+                      {"activation_dynamics", m.activation_dynamics},
+                      {"controller", m.controller},
+                      {"stable_step_s", m.stable_step_s},
+                      {"stable_step_at", m.stable_step_at},
+                      {"world_steps_per_dt", m.substeps}};
+}
+
+void put_swing(const SwingFacts& s, json& sm) {
+  sm["swing_time_to_177_s"] = opt(s.time_to_177_s);
+  sm["swing_knee_included_max_deg"] = s.knee_included_max_deg;
+  sm["swing_hip_included_max_deg"] = s.hip_included_max_deg;
+}
+
 void flatten(const json& j, const std::string& prefix, json& out) {
   for (const auto& [k, v] : j.items()) {
     const std::string key = prefix.empty() ? k : prefix + "." + k;
@@ -139,6 +159,8 @@ void put_summary(const RunResult& r, json& sm) {
   if (r.head) put_head(*r.head, sm);
   if (r.vehicle) put_vehicle(*r.vehicle, sm);
   put_bones(r.bones, sm);
+  if (r.muscles) put_muscles(*r.muscles, sm);
+  if (r.swing) put_swing(*r.swing, sm);
 }
 
 json summary_scalars(const json& summary) {

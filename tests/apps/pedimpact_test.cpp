@@ -223,13 +223,13 @@ const std::string kPaper = kSource + "/scenarios/paper-fcr-20kmh.yaml";
 TEST(Pedimpact, CompareUnavailableModelIsOneLineAndWritesNothing) {
   const ped::test::TempDir tmp;
   const std::string cwd = workdir(tmp), out = tmp / "cmp";
-  const std::string msg = "pedimpact compare: error: --models: 1d not available in this version (available: passive)\n";
-  Result r = pedimpact(tmp, cwd, {"compare", kPaper, "--models", "1d", "-o", out});
+  const std::string msg = "pedimpact compare: error: --models: hybrid not available in this version (available: passive, 1d)\n";
+  Result r = pedimpact(tmp, cwd, {"compare", kPaper, "--models", "passive,hybrid", "-o", out});
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.err, msg);
   EXPECT_EQ(r.out, "");
   EXPECT_FALSE(fs::exists(out));
-  r = pedimpact(tmp, cwd, {"compare", kPaper, "--models", "1d"});  // the default folder would be results/compare-...
+  r = pedimpact(tmp, cwd, {"compare", kPaper, "--models", "hybrid"});  // the default folder would be results/compare-...
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.err, msg);
   EXPECT_EQ(r.out, "");

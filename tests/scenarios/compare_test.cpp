@@ -73,7 +73,7 @@ TEST(ParseVariants, PassiveModelIsOneVariantSettingTheRepresentation) {
   ASSERT_EQ(v.size(), 1u);
   EXPECT_EQ(v[0].name, "passive");
   EXPECT_EQ(v[0].overrides, (std::vector<std::string>{"muscles.representation=passive"}));
-  EXPECT_EQ(available_models(), (std::vector<std::string>{"passive"}));
+  EXPECT_EQ(available_models(), (std::vector<std::string>{"passive", "1d"}));
 }
 
 TEST(ParseVariants, ModelsThenVariantsInTheOrderGiven) {
@@ -87,8 +87,8 @@ TEST(ParseVariants, ModelsThenVariantsInTheOrderGiven) {
 }
 
 TEST(ParseVariants, UnavailableModelsAreRefusedTogether) {
-  EXPECT_EQ(variants_error({"1d,hybrid"}, {}), "--models: 1d, hybrid not available in this version (available: passive)");
-  EXPECT_EQ(variants_error({"passive", "hybrid"}, {}), "--models: hybrid not available in this version (available: passive)");
+  EXPECT_EQ(variants_error({"1d,hybrid"}, {}), "--models: hybrid not available in this version (available: passive, 1d)");
+  EXPECT_EQ(variants_error({"passive", "hybrid"}, {}), "--models: hybrid not available in this version (available: passive, 1d)");
 }
 
 TEST(ParseVariants, UnknownModel) {

@@ -12,6 +12,10 @@ root: {x_m: 0.0, y_m: 0.0, heading_deg: 0.0}
 coordinates:
   hip_r_flexion_deg: -19.0
   knee_r_flexion_deg: 58.0
+  # The patella turned with the knee (its hinge is on the femoral condyle axis through the knee joint centre), so
+  # the patellar ligament starts at its rest length; left at 0 it would start stretched by the knee flexion and
+  # hold about 340 J (measured in gait-swing: 132 J of work on the leg and 212 J dissipated in its damper).
+  patellofemoral_r_flexion_deg: 58.0
   ankle_r_dorsiflexion_deg: -10.0
   hip_l_flexion_deg: 15.0
   knee_l_flexion_deg: 15.0

@@ -1,0 +1,93 @@
+// The 1D muscles' recorder (muscles.csv and the muscles part of the result) and the gait swing's.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "bodies/measure.h"
+#include "engine/core/units.h"
+#include "scenarios/recorders.h"
+
+namespace ped::scenarios {
+
+namespace {
+
+/// muscles.csv: per muscle stim, activation, l_MTC, v_MTC, l_CE, F_MTC, F_CE, F_PEE, F_SEE at every output sample.
+class MuscleRecorder final : public Recorder {
+ public:
+  explicit MuscleRecorder(const Sim& sim) {
+    for (std::size_t i = 0; i < sim.muscles->size(); ++i) {
+      MuscleFacts::Muscle m;
+      m.name = sim.muscles->muscle_name(i);
+      facts_.muscles.push_back(m);
+    }
+  }
+  std::string name() const override { return "muscles"; }
+  std::string file() const override { return "muscles.csv"; }
+  std::vector<std::string> columns() const override {
+    std::vector<std::string> c;
+    for (const auto& m : facts_.muscles)
+      for (const char* q : {"stim", "activation", "l_MTC_m", "v_MTC_mps", "l_CE_m", "F_MTC_N", "F_CE_N", "F_PEE_N", "F_SEE_N"})
+        c.push_back(fmt::format("{}_{}", m.name, q));
+    return c;
+  }
+  void on_sample(const Sim& sim, SampleFrame&, std::vector<double>& row) override {
+    const auto samples = sim.muscles->sample(*sim.world);
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      const muscles::MuscleOutput& o = samples[i].out;
+      row.insert(row.end(), {o.stim, o.q, o.l_mtc, o.v_mtc, o.l_ce, samples[i].tension, o.f_ce, o.f_pee, o.f_see});
+      MuscleFacts::Muscle& m = facts_.muscles[i];
+      m.f_mtc_max_N = std::max(m.f_mtc_max_N, samples[i].tension);
+      m.activation_max = std::max(m.activation_max, o.q);
+      m.stim_max = std::max(m.stim_max, o.stim);
+    }
+  }
+  void finish(const Sim& sim, RunResult& r) override {
+    const auto& plan = *sim.line_plan;
+    facts_.ce_work_J = sim.muscles->ce_work();
+    facts_.activation_dynamics = muscles::to_string(sim.scenario.muscles.dynamics);
+    facts_.controller = muscles::to_string(sim.scenario.muscles.controller.kind);
+    facts_.stable_step_s = plan.h_stable;
+    facts_.stable_step_at = plan.h_stable_at;
+    facts_.substeps = plan.substeps(sim.scenario.simulation.dt_s);
+    const auto drives = line_drives(sim.scenario.muscles, plan);
+    for (std::size_t i = 0; i < drives.size() && i < facts_.muscles.size(); ++i) facts_.muscles[i].active = drives[i].active;
+    r.muscles = facts_;
+  }
+
+ private:
+  MuscleFacts facts_;
+};
+
+/// The swing leg (the struck side) of a gait rig: the first time its included knee angle reaches 177 deg (the
+/// paper's end of swing, Figure 10), linearly interpolated between output samples, and the largest included knee
+/// and hip angles.
+class SwingRecorder final : public Recorder {
+ public:
+  std::string name() const override { return "swing"; }
+  void on_sample(const Sim& sim, SampleFrame& f, std::vector<double>&) override {
+    const double knee = units::to_deg(bodies::included_knee_angle(sim.body.model, f.poses(), sim.side));
+    const double hip = units::to_deg(bodies::included_hip_angle(sim.body.model, f.poses(), sim.side));
+    if (!facts_.time_to_177_s && knee >= kTarget && t_prev_ >= 0.0)
+      facts_.time_to_177_s = knee_prev_ >= kTarget ? t_prev_ : t_prev_ + (f.t() - t_prev_) * (kTarget - knee_prev_) / (knee - knee_prev_);
+    else if (!facts_.time_to_177_s && knee >= kTarget)
+      facts_.time_to_177_s = f.t();
+    facts_.knee_included_max_deg = std::max(facts_.knee_included_max_deg, knee);
+    facts_.hip_included_max_deg = std::max(facts_.hip_included_max_deg, hip);
+    t_prev_ = f.t();
+    knee_prev_ = knee;
+  }
+  void finish(const Sim&, RunResult& r) override { r.swing = facts_; }
+
+ private:
+  static constexpr double kTarget = 177.0;  ///< [deg] the paper's knee and hip angles at its impact times
+  SwingFacts facts_;
+  double t_prev_ = -1.0, knee_prev_ = 0.0;
+};
+
+}  // namespace
+
+std::unique_ptr<Recorder> muscle_recorder(const Sim& sim) { return std::make_unique<MuscleRecorder>(sim); }
+std::unique_ptr<Recorder> swing_recorder(const Sim&) { return std::make_unique<SwingRecorder>(); }
+
+}  // namespace ped::scenarios
