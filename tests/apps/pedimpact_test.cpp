@@ -328,4 +328,59 @@ TEST(Pedimpact, ComparePassiveModelIntoTheDefaultFolder) {
   EXPECT_TRUE(fs::exists(cwd + "/" + dir + "/comparison.html"));
 }
 
+// The "Done when": compare passive against 1d. Here on ode with the rigid body, 0.3 s (the whole impact, a
+// second per run); on bullet both runs would carry the soft volumes (docs/muscles-1d.md).
+TEST(Pedimpact, ComparePassiveAnd1dMuscles) {
+  const ped::test::TempDir tmp;
+  const std::string cwd = workdir(tmp), out = tmp / "cmp";
+  const Result r = pedimpact(tmp, cwd,
+                             {"compare", kPaper, "--models", "passive,1d", "--set", "simulation.backend=ode", "--set",
+                              "body.soft_muscles=false", "-j", "2", "--no-report", "-o", out});
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  const nlohmann::json c = read_json(out + "/comparison.json");
+  ASSERT_EQ(c["models"].size(), 2u) << c.dump(1);
+  for (const char* m : {"passive", "1d"}) {
+    EXPECT_EQ(c["models"][m]["status"], "normal termination") << m;
+    EXPECT_EQ(c["models"][m]["muscles"], m);
+    EXPECT_GT(c["models"][m]["hic15"].get<double>(), 0.0) << m;
+  }
+  EXPECT_TRUE(fs::exists(out + "/1d/muscles.csv"));
+  EXPECT_FALSE(fs::exists(out + "/passive/muscles.csv"));
+  // The 1d run's muscles: both legs fed the paper's Table 2 levels (the scenario's activation file). From rest the
+  // Hatze activity approaches the level from below (dγ/dt = m (STIM - γ), 1/m = 88 ms): tibialis anterior, level
+  // 0.6, reaches 0.569 in the 300 ms (measured).
+  const double ta = c["models"]["1d"]["muscles_1d.muscles.tibialis_anterior_r.activation_max"].get<double>();
+  EXPECT_GT(ta, 0.5);
+  EXPECT_LE(ta, 0.6 + 1e-9);
+  EXPECT_FALSE(c["models"]["passive"].contains("muscles_1d.ce_work_J"));
+  EXPECT_TRUE(fs::exists(out + "/comparison.html"));
+}
+
+// Bad activation input in a 1d scenario: exit code 2, one message with file:line:column and the key path.
+TEST(Pedimpact, RunWithBadActivationInputExits2WithFileLine) {
+  const ped::test::TempDir tmp;
+  const std::string scn = tmp / "scn.yaml", out = tmp / "out";
+  std::ofstream(scn) << "name: bad\n"
+                        "muscles:\n"
+                        "  representation: 1d\n"
+                        "  activation:\n"
+                        "    soleus_x: 0.5\n"
+                        "    tibialis_anterior: 1.5\n"
+                        "    semitendinosus: [[0.1, 0.5], [0.05, 0.6]]\n"
+                        "  controller: {type: lambda, k_p: -2}\n";
+  const std::string cwd = workdir(tmp);
+  const Result r = pedimpact(tmp, cwd, {"run", scn, "-o", out});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, "pedimpact run: error: 4 problems in " + scn + ":\n  " + scn +
+                       ":5:15: muscles.activation.soleus_x: unknown muscle 'soleus_x' (known: semitendinosus, "
+                       "biceps_femoris_long_head, rectus_femoris, vastus_medialis, gastrocnemius_medialis, "
+                       "gastrocnemius_lateralis, tibialis_anterior, soleus, vastus_lateralis, vastus_intermedius; plain "
+                       "for both sides or with the suffix _r or _l for one side)\n  " + scn +
+                       ":6:24: muscles.activation.tibialis_anterior: expected a number in [0, 1], found 1.5\n  " + scn +
+                       ":7:35: muscles.activation.semitendinosus[1][0]: t_s must increase strictly from row to row, found "
+                       "0.05 s after 0.1 s\n  " + scn + ":8:35: muscles.controller.k_p: expected a number >= 0, found -2\n");
+  EXPECT_EQ(r.out, "");
+  EXPECT_FALSE(fs::exists(out));
+}
+
 }  // namespace
