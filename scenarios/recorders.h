@@ -39,8 +39,8 @@ std::unique_ptr<Recorder> energy_audit(const Sim& sim);
 /// The 1D muscles (muscles.csv: per muscle stim, activation, l_MTC, v_MTC, l_CE, F_MTC, F_CE, F_PEE, F_SEE) and
 /// their peaks; only with Sim::muscles.
 std::unique_ptr<Recorder> muscle_recorder(const Sim& sim);
-/// The gait swing (body.hip_fixed runs): time to the paper's 177 deg included knee angle, largest included knee
-/// and hip angles of the swing leg (the struck side).
+/// The gait swing (body.hip_fixed runs): time to the paper's 177 deg included knee angle (every step, interpolated
+/// between steps), largest included knee and hip angles of the swing leg (the struck side).
 std::unique_ptr<Recorder> swing_recorder(const Sim& sim);
 /// Kinematic snapshots at the output samples nearest to `times_s` (the paper's Appendix 1).
 std::unique_ptr<Recorder> snapshot_recorder(const Sim& sim, std::vector<double> times_s);

@@ -60,26 +60,31 @@ class MuscleRecorder final : public Recorder {
 };
 
 /// The swing leg (the struck side) of a gait rig: the first time its included knee angle reaches 177 deg (the
-/// paper's end of swing, Figure 10), linearly interpolated between output samples, and the largest included knee
-/// and hip angles.
+/// paper's end of swing, Figure 10), checked every step and linearly interpolated between steps (the knee may stay
+/// above 177 deg for only a few ms, shorter than an output interval), and the largest included knee and hip angles.
 class SwingRecorder final : public Recorder {
  public:
+  explicit SwingRecorder(const Sim& sim) { observe(sim); }
   std::string name() const override { return "swing"; }
-  void on_sample(const Sim& sim, SampleFrame& f, std::vector<double>&) override {
-    const double knee = units::to_deg(bodies::included_knee_angle(sim.body.model, f.poses(), sim.side));
-    const double hip = units::to_deg(bodies::included_hip_angle(sim.body.model, f.poses(), sim.side));
-    if (!facts_.time_to_177_s && knee >= kTarget && t_prev_ >= 0.0)
-      facts_.time_to_177_s = knee_prev_ >= kTarget ? t_prev_ : t_prev_ + (f.t() - t_prev_) * (kTarget - knee_prev_) / (knee - knee_prev_);
-    else if (!facts_.time_to_177_s && knee >= kTarget)
-      facts_.time_to_177_s = f.t();
-    facts_.knee_included_max_deg = std::max(facts_.knee_included_max_deg, knee);
-    facts_.hip_included_max_deg = std::max(facts_.hip_included_max_deg, hip);
-    t_prev_ = f.t();
-    knee_prev_ = knee;
-  }
+  void on_step(const Sim& sim) override { observe(sim); }
   void finish(const Sim&, RunResult& r) override { r.swing = facts_; }
 
  private:
+  void observe(const Sim& sim) {
+    const double t = sim.world->time();
+    const auto poses = bodies::segment_poses(*sim.world, sim.body);
+    const double knee = units::to_deg(bodies::included_knee_angle(sim.body.model, poses, sim.side));
+    const double hip = units::to_deg(bodies::included_hip_angle(sim.body.model, poses, sim.side));
+    if (!facts_.time_to_177_s && knee >= kTarget)
+      facts_.time_to_177_s = t_prev_ < 0.0 || knee_prev_ >= kTarget
+                                 ? t
+                                 : t_prev_ + (t - t_prev_) * (kTarget - knee_prev_) / (knee - knee_prev_);
+    facts_.knee_included_max_deg = std::max(facts_.knee_included_max_deg, knee);
+    facts_.hip_included_max_deg = std::max(facts_.hip_included_max_deg, hip);
+    t_prev_ = t;
+    knee_prev_ = knee;
+  }
+
   static constexpr double kTarget = 177.0;  ///< [deg] the paper's knee and hip angles at its impact times
   SwingFacts facts_;
   double t_prev_ = -1.0, knee_prev_ = 0.0;
@@ -88,6 +93,6 @@ class SwingRecorder final : public Recorder {
 }  // namespace
 
 std::unique_ptr<Recorder> muscle_recorder(const Sim& sim) { return std::make_unique<MuscleRecorder>(sim); }
-std::unique_ptr<Recorder> swing_recorder(const Sim&) { return std::make_unique<SwingRecorder>(); }
+std::unique_ptr<Recorder> swing_recorder(const Sim& sim) { return std::make_unique<SwingRecorder>(sim); }
 
 }  // namespace ped::scenarios

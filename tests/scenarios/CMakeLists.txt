@@ -2,6 +2,7 @@ if(NOT TARGET ped_scenarios)
   return()
 endif()
 ped_add_test(NAME scenarios_scenario_test SOURCES scenario_test.cpp LIBS ped::scenarios LABELS unit)
+ped_add_test(NAME scenarios_scenario_muscles_test SOURCES scenario_muscles_test.cpp LIBS ped::scenarios LABELS unit)
 ped_add_test(NAME scenarios_report_test SOURCES report_test.cpp LIBS ped::scenarios nlohmann_json::nlohmann_json LABELS unit)
 ped_add_test(NAME scenarios_compare_test SOURCES compare_test.cpp LIBS ped::scenarios spdlog::spdlog nlohmann_json::nlohmann_json LABELS unit)
 ped_add_test(NAME scenarios_vtk_test SOURCES vtk_test.cpp LIBS ped::scenarios LABELS unit)
@@ -24,3 +25,7 @@ ped_add_test(NAME scenarios_recorders_loads_test SOURCES recorders_loads_test.cp
 ped_add_test(NAME scenarios_energy_audit_test SOURCES energy_audit_test.cpp LIBS ped::scenarios spdlog::spdlog LABELS unit)
 ped_add_test(NAME scenarios_recorders_vtk_test SOURCES recorders_vtk_test.cpp LIBS ped::scenarios spdlog::spdlog LABELS unit)
 ped_add_test(NAME scenarios_summary_test SOURCES summary_test.cpp LIBS ped::scenarios LABELS unit)
+ped_add_test(NAME scenarios_run_muscles_1d_test SOURCES run_muscles_1d_test.cpp LIBS ped::scenarios spdlog::spdlog
+             LABELS validation TIMEOUT 120)
+ped_add_test(NAME scenarios_recorders_muscles_test SOURCES recorders_muscles_test.cpp LIBS ped::scenarios spdlog::spdlog
+             nlohmann_json::nlohmann_json LABELS unit)

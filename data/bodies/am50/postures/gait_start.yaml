@@ -19,6 +19,7 @@ coordinates:
   ankle_r_dorsiflexion_deg: -10.0
   hip_l_flexion_deg: 15.0
   knee_l_flexion_deg: 15.0
+  patellofemoral_l_flexion_deg: 15.0   # as the right patella: the ligament at rest length
   ankle_l_dorsiflexion_deg: 0.0
   shoulder_r_flexion_deg: 10.0
   shoulder_l_flexion_deg: -10.0
