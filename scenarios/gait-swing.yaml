@@ -3,12 +3,16 @@
 # on the pelvis, the right leg's muscles driven as 1D EHTM lines (the paper's traditional model) with the Table 2
 # swing activations, 500 ms. The left (stance) leg's muscles are there but passive. Summary keys:
 # swing_time_to_177_s, swing_knee_included_max_deg, swing_hip_included_max_deg.
-# Run it on ode with --set simulation.backend=ode --set body.soft_muscles=false.
+# The rigid body (the paper's traditional 1D model), so it runs the same on both engines; run it on ode with
+# --set simulation.backend=ode. With the soft leg volumes (--set body.soft_muscles=true, bullet) it ends in error
+# termination today: the knee snaps to full extension within 50 ms and a tetrahedron of vastus_medialis_r inverts at
+# 52 ms (measured); the soft volumes at such motion are the next issue's work.
 name: gait-swing
 body:
   model: am50
   posture: gait_start
   hip_fixed: true
+  soft_muscles: false
 muscles:
   representation: 1d
   activation_dynamics: hatze

@@ -330,7 +330,7 @@ void MuscleLines::apply(engine::World& world) {
     for (const PathForce& f : path_forces(g, tension)) {
       world.add_force(f.body, f.force, f.point);
       im.held.push_back({f.body, poses[f.body].inverse().transform(f.point), f.point, f.force});
-        im.add_pull(pulls[i], f, tension, poses);
+      im.add_pull(pulls[i], f, tension, poses);
     }
     im.dissipated += dt * out.f_sde * (v - out.v_ce);
     im.ce_work -= dt * out.f_ce * out.v_ce;

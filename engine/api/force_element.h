@@ -1,5 +1,5 @@
 // A force element: code of ours that puts loads on the bodies of a World every step (passive joint laws, the
-// soft muscles' confinement tethers, the vehicle's zone contact; active muscles next), and keeps the account of
+// soft muscles' confinement tethers, the 1D active muscles, the vehicle's zone contact), and keeps the account of
 // the energy it exchanges with them.
 //
 // Protocol, once per step of the run loop (scenarios/run.cpp):
