@@ -118,6 +118,131 @@ std::array<int, kZoneCount> allocate_layers(const std::array<double, kZoneCount>
   return n;
 }
 
+/// Stage 3 of build_muscle_volume(): the zone lengths along a centre line of length L [m] (muscle_volume.h, step 3).
+/// `tendon_area(belly_length)` is the tendon section area [m^2] for a belly of that length.
+template <class TendonArea>
+std::array<double, kZoneCount> zone_lengths(const MuscleSpec& spec, const HillParameters& h, double L,
+                                            const std::string& name, const TendonArea& tendon_area) {
+  const double cos_a = std::cos(h.pennation);
+  const double s = L / (h.l_opt * cos_a + h.l_slack);
+  const double B = s * h.l_opt * cos_a * spec.belly_length_factor;
+  check(B < 0.95 * L, "muscle '{}': belly length {:.4f} m must be < 95 % of the centre line {:.4f} m (lower "
+        "belly_length_factor)", name, B, L);
+  const double T = L - B;
+  const double Tp = T * spec.proximal_tendon_share, Td = T - Tp;
+  std::array<double, kZoneCount> len{};
+  len[0] = Tp * (1.0 - spec.transition_share);
+  len[1] = Tp * spec.transition_share;
+  len[2] = B;
+  len[3] = Td * spec.transition_share;
+  len[4] = Td * (1.0 - spec.transition_share);
+  // Each end's tendon length T_e (free tendon + transition) against the tendon section width w_t: an end
+  // shorter than w_t is fleshy (it joins the belly: e.g. the origins of soleus, tibialis anterior and the
+  // vasti); up to 3 w_t it is all transition zone; longer ends keep at least 2 w_t of transition (a gentle
+  // taper from the belly to the tendon) and w_t of free tendon, so no zone is a single flat layer.
+  const double w_t = std::sqrt(tendon_area(len[2]));
+  for (int end = 0; end < 2; ++end) {
+    const int zt = end == 0 ? 0 : 4, zr = end == 0 ? 1 : 3;
+    const double Te = len[zt] + len[zr];
+    if (Te < w_t) {
+      len[2] += Te;
+      len[zt] = len[zr] = 0.0;
+    } else if (Te < 3.0 * w_t) {
+      len[zr] = Te;
+      len[zt] = 0.0;
+    } else {
+      len[zr] = std::clamp(len[zr], 2.0 * w_t, Te - w_t);
+      len[zt] = Te - len[zr];
+    }
+  }
+  return len;
+}
+
+/// Stage 5b: zone, fibre direction, volume and lumped mass of every tetrahedron.
+void tet_bookkeeping(MuscleVolume& mv, const std::vector<Vec3>& tangents, const TissueMaterials& materials) {
+  const TetMesh& m = mv.swept.mesh;
+  const std::size_t nt = m.tets.size();
+  mv.tet_zone.resize(nt);
+  mv.tet_fibre.resize(nt);
+  mv.node_mass.assign(m.nodes.size(), 0.0);
+  for (std::size_t t = 0; t < nt; ++t) {
+    const int layer = mv.swept.tet_layer[t];
+    const Zone z = mv.layer_zone[static_cast<std::size_t>(layer)];
+    mv.tet_zone[t] = z;
+    mv.tet_fibre[t] = (tangents[static_cast<std::size_t>(layer)] + tangents[static_cast<std::size_t>(layer) + 1])
+                          .normalized();
+    const double vol = tet_volume(m, static_cast<int>(t));
+    const double mass = materials.of(tissue_of(z)).rho * vol;
+    auto& zi = mv.zones[static_cast<int>(z)];
+    zi.volume += vol;
+    zi.mass += mass;
+    for (int k : m.tets[t]) mv.node_mass[static_cast<std::size_t>(k)] += 0.25 * mass;
+  }
+}
+
+/// Stage 6: one fibre strand per cross-section grid line, weighted by its share of the section area.
+void add_strands(MuscleVolume& mv, int c) {
+  const auto weights = unit_disc_grid_weights(c);
+  for (int j = 0; j <= c; ++j)
+    for (int i = 0; i <= c; ++i) {
+      FibreStrand fs;
+      fs.i = i;
+      fs.j = j;
+      fs.weight = weights[static_cast<std::size_t>(j * (c + 1) + i)];
+      for (int k = 0; k <= mv.swept.layers; ++k) fs.nodes.push_back(mv.swept.node(i, j, k));
+      fs.segment_zone = mv.layer_zone;
+      mv.strands.push_back(std::move(fs));
+    }
+}
+
+/// Stage 7: the first section's nodes on the origin's body, the last section's on the insertion's.
+void add_anchor_sets(MuscleVolume& mv, const Am50Map& map, const PosedPath& pp, int c) {
+  const TetMesh& m = mv.swept.mesh;
+  const auto fill = [&](NodeSet& ns, const std::string& body, int k) {
+    ns.osim_body = body;
+    ns.frame = map.body(body).frame;
+    for (int j = 0; j <= c; ++j)
+      for (int i = 0; i <= c; ++i) {
+        const int n = mv.swept.node(i, j, k);
+        ns.nodes.push_back(n);
+        ns.positions.push_back(m.nodes[static_cast<std::size_t>(n)]);
+      }
+  };
+  fill(mv.origin, pp.origin_body, 0);
+  fill(mv.insertion, pp.insertion_body, mv.swept.layers);
+}
+
+/// Stage 8: each tetrahedron's mass to the AM50 frame whose bone axis is nearest to its centroid.
+void attribute_mass(MuscleVolume& mv, const MuscleContext& ctx, const FramePoses& poses) {
+  const TetMesh& m = mv.swept.mesh;
+  struct Axis {
+    std::string frame;
+    Vec3 a, b;
+  };
+  std::vector<Axis> axes;
+  for (const auto& [frame, ab] : ctx.reference->axes) {
+    auto pit = poses.find(frame);
+    auto rit = ctx.reference->frames.find(frame);
+    if (pit == poses.end() || rit == ctx.reference->frames.end()) continue;
+    const Pose X = pit->second * rit->second.inverse();  // reference body-model frame -> W for this frame
+    axes.push_back({frame, X.transform(ab.first), X.transform(ab.second)});
+  }
+  for (std::size_t t = 0; t < m.tets.size(); ++t) {
+    const double mass = ctx.materials->of(tissue_of(mv.tet_zone[t])).rho * tet_volume(m, static_cast<int>(t));
+    std::string best = mv.origin.frame;
+    double dmin = std::numeric_limits<double>::infinity();
+    const Vec3 x = tet_centroid(m, static_cast<int>(t));
+    for (const auto& ax : axes) {
+      const double dd = point_segment_distance(x, ax.a, ax.b);
+      if (dd < dmin) {
+        dmin = dd;
+        best = ax.frame;
+      }
+    }
+    mv.mass_by_frame[best] += mass;
+  }
+}
+
 }  // namespace
 
 PosedPath posed_path(const MuscleSpec& spec, char side, const MuscleContext& ctx, const FramePoses& poses,
@@ -161,45 +286,12 @@ MuscleVolume build_muscle_volume(const MuscleSpec& spec, char side, const Muscle
   mv.length = L;
 
   // 3. Zone lengths.
-  const double cos_a = std::cos(h.pennation);
-  const double s = L / (h.l_opt * cos_a + h.l_slack);
-  const double B = s * h.l_opt * cos_a * spec.belly_length_factor;
-  check(B < 0.95 * L, "muscle '{}': belly length {:.4f} m must be < 95 % of the centre line {:.4f} m (lower "
-        "belly_length_factor)", mv.name, B, L);
-  const double T = L - B;
-  const double Tp = T * spec.proximal_tendon_share, Td = T - Tp;
-  std::array<double, kZoneCount> len{};
-  len[0] = Tp * (1.0 - spec.transition_share);
-  len[1] = Tp * spec.transition_share;
-  len[2] = B;
-  len[3] = Td * spec.transition_share;
-  len[4] = Td * (1.0 - spec.transition_share);
-  // Each end's tendon length T_e (free tendon + transition) against the tendon section width w_t: an end
-  // shorter than w_t is fleshy (it joins the belly: e.g. the origins of soleus, tibialis anterior and the
-  // vasti); up to 3 w_t it is all transition zone; longer ends keep at least 2 w_t of transition (a gentle
-  // taper from the belly to the tendon) and w_t of free tendon, so no zone is a single flat layer.
   const double V = h.pcsa * h.l_opt;
   const auto tendon_area = [&](double belly_length) {
     return std::max({h.f_max / shape.tendon_stress, shape.min_tendon_area_fraction * V / belly_length,
                      std::numbers::pi * shape.min_tendon_radius * shape.min_tendon_radius});
   };
-  {
-    const double w_t = std::sqrt(tendon_area(len[2]));
-    for (int end = 0; end < 2; ++end) {
-      const int zt = end == 0 ? 0 : 4, zr = end == 0 ? 1 : 3;
-      const double Te = len[zt] + len[zr];
-      if (Te < w_t) {
-        len[2] += Te;
-        len[zt] = len[zr] = 0.0;
-      } else if (Te < 3.0 * w_t) {
-        len[zr] = Te;
-        len[zt] = 0.0;
-      } else {
-        len[zr] = std::clamp(len[zr], 2.0 * w_t, Te - w_t);
-        len[zt] = Te - len[zr];
-      }
-    }
-  }
+  const std::array<double, kZoneCount> len = zone_lengths(spec, h, L, mv.name, tendon_area);
 
   // 4. Areas (continuous estimates for the layer allocation).
   const double Bz = len[2];
@@ -306,79 +398,10 @@ MuscleVolume build_muscle_volume(const MuscleSpec& spec, char side, const Muscle
     if (std::abs(Vb / V - 1.0) < 1e-4) break;
     A_m *= V / Vb;
   }
-  const TetMesh& m = mv.swept.mesh;
-  const std::size_t nt = m.tets.size();
-  mv.tet_zone.resize(nt);
-  mv.tet_fibre.resize(nt);
-  mv.node_mass.assign(m.nodes.size(), 0.0);
-  for (std::size_t t = 0; t < nt; ++t) {
-    const int layer = mv.swept.tet_layer[t];
-    const Zone z = mv.layer_zone[static_cast<std::size_t>(layer)];
-    mv.tet_zone[t] = z;
-    mv.tet_fibre[t] = (tangents[static_cast<std::size_t>(layer)] + tangents[static_cast<std::size_t>(layer) + 1])
-                          .normalized();
-    const double vol = tet_volume(m, static_cast<int>(t));
-    const double mass = ctx.materials->of(tissue_of(z)).rho * vol;
-    auto& zi = mv.zones[static_cast<int>(z)];
-    zi.volume += vol;
-    zi.mass += mass;
-    for (int k : m.tets[t]) mv.node_mass[static_cast<std::size_t>(k)] += 0.25 * mass;
-  }
-
-  // 6. Fibre strands.
-  const auto weights = unit_disc_grid_weights(c);
-  for (int j = 0; j <= c; ++j)
-    for (int i = 0; i <= c; ++i) {
-      FibreStrand fs;
-      fs.i = i;
-      fs.j = j;
-      fs.weight = weights[static_cast<std::size_t>(j * (c + 1) + i)];
-      for (int k = 0; k <= mv.swept.layers; ++k) fs.nodes.push_back(mv.swept.node(i, j, k));
-      fs.segment_zone = mv.layer_zone;
-      mv.strands.push_back(std::move(fs));
-    }
-
-  // 7. Anchor node sets.
-  const auto fill = [&](NodeSet& ns, const std::string& body, int k) {
-    ns.osim_body = body;
-    ns.frame = ctx.map->body(body).frame;
-    for (int j = 0; j <= c; ++j)
-      for (int i = 0; i <= c; ++i) {
-        const int n = mv.swept.node(i, j, k);
-        ns.nodes.push_back(n);
-        ns.positions.push_back(m.nodes[static_cast<std::size_t>(n)]);
-      }
-  };
-  fill(mv.origin, pp.origin_body, 0);
-  fill(mv.insertion, pp.insertion_body, mv.swept.layers);
-
-  // 8. Mass attribution to the nearest bone axis.
-  struct Axis {
-    std::string frame;
-    Vec3 a, b;
-  };
-  std::vector<Axis> axes;
-  for (const auto& [frame, ab] : ctx.reference->axes) {
-    auto pit = poses.find(frame);
-    auto rit = ctx.reference->frames.find(frame);
-    if (pit == poses.end() || rit == ctx.reference->frames.end()) continue;
-    const Pose X = pit->second * rit->second.inverse();  // reference body-model frame -> W for this frame
-    axes.push_back({frame, X.transform(ab.first), X.transform(ab.second)});
-  }
-  for (std::size_t t = 0; t < nt; ++t) {
-    const double mass = ctx.materials->of(tissue_of(mv.tet_zone[t])).rho * tet_volume(m, static_cast<int>(t));
-    std::string best = mv.origin.frame;
-    double dmin = std::numeric_limits<double>::infinity();
-    const Vec3 x = tet_centroid(m, static_cast<int>(t));
-    for (const auto& ax : axes) {
-      const double dd = point_segment_distance(x, ax.a, ax.b);
-      if (dd < dmin) {
-        dmin = dd;
-        best = ax.frame;
-      }
-    }
-    mv.mass_by_frame[best] += mass;
-  }
+  tet_bookkeeping(mv, tangents, *ctx.materials);
+  add_strands(mv, c);
+  add_anchor_sets(mv, *ctx.map, pp, c);
+  attribute_mass(mv, ctx, poses);
   return mv;
 }
 
