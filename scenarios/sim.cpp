@@ -49,7 +49,8 @@ void plan_soft_legs(Sim& sim, const bodies::soft::MuscleLibrary& lib, const bodi
   sim.settings.bullet_deformable_world = true;
 }
 
-/// Stage 2b (muscles.representation: 1d): the 1D muscles' plan, sim_muscles.h.
+// (Stage 2b, muscles.representation: 1d: the 1D muscles' plan, plan_line_muscles() in sim_muscles.h.)
+
 /// Stage 3: the world, its ground, the assembled body and the soft legs in it.
 void make_world(Sim& sim, const bodies::BodyModel& model, const std::vector<bodies::Pose>& poses0, spdlog::logger& log) {
   const Scenario& s = sim.scenario;
