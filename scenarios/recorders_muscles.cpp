@@ -19,6 +19,7 @@ class MuscleRecorder final : public Recorder {
     for (std::size_t i = 0; i < sim.muscles->size(); ++i) {
       MuscleFacts::Muscle m;
       m.name = sim.muscles->muscle_name(i);
+      m.active = sim.muscles->active(i);
       facts_.muscles.push_back(m);
     }
   }
@@ -50,8 +51,6 @@ class MuscleRecorder final : public Recorder {
     facts_.stable_step_s = plan.h_stable;
     facts_.stable_step_at = plan.h_stable_at;
     facts_.substeps = plan.substeps(sim.scenario.simulation.dt_s);
-    const auto drives = line_drives(sim.scenario.muscles, plan);
-    for (std::size_t i = 0; i < drives.size() && i < facts_.muscles.size(); ++i) facts_.muscles[i].active = drives[i].active;
     r.muscles = facts_;
   }
 

@@ -230,6 +230,9 @@ struct MuscleLines::Impl {
     Vec3 J = Vec3::Zero();
     double J_theta = 0.0;
   };
+  /// Per-step buffers, kept to avoid allocating on the hot path: each muscle's pulls, and its stiffness and damping.
+  std::vector<std::vector<Pull>> step_pulls;
+  std::vector<std::pair<double, double>> step_kc;
   void add_pull(std::vector<Pull>& pulls, const PathForce& f, double tension, const BodyPoses& poses) const;
   void check_stability(const engine::World& w, const std::vector<std::vector<Pull>>& pulls,
                        const std::vector<std::pair<double, double>>& kc) const;
@@ -313,8 +316,11 @@ void MuscleLines::apply(engine::World& world) {
   const BodyPoses poses(world);
   const double t = world.time(), dt = world.settings().dt;
   im.held.clear();
-  std::vector<std::vector<Impl::Pull>> pulls(im.lines.size());
-  std::vector<std::pair<double, double>> kc(im.lines.size());
+  auto& pulls = im.step_pulls;
+  auto& kc = im.step_kc;
+  pulls.resize(im.lines.size());
+  kc.resize(im.lines.size());
+  for (auto& p : pulls) p.clear();
   for (std::size_t i = 0; i < im.lines.size(); ++i) {
     Line& l = im.lines[i];
     const PathGeometry g = path_geometry(l.path, poses);
@@ -405,6 +411,7 @@ engine::ElementEnergy MuscleLines::energy() const {
 double MuscleLines::ce_work() const { return impl_->ce_work; }
 std::size_t MuscleLines::size() const { return impl_->lines.size(); }
 const std::string& MuscleLines::muscle_name(std::size_t i) const { return impl_->lines.at(i).name; }
+bool MuscleLines::active(std::size_t i) const { return impl_->lines.at(i).drive.active; }
 const LinePath& MuscleLines::path(std::size_t i) const { return impl_->lines.at(i).path; }
 const muscles::Muscle& MuscleLines::muscle(std::size_t i) const { return impl_->lines.at(i).muscle; }
 

@@ -146,6 +146,8 @@ class MuscleLines final : public engine::ForceElement {
 
   std::size_t size() const;
   const std::string& muscle_name(std::size_t i) const;
+  /// Driven by the controller (false: passive, STIM 0).
+  bool active(std::size_t i) const;
   const LinePath& path(std::size_t i) const;
   const muscles::Muscle& muscle(std::size_t i) const;
   /// Every muscle evaluated at the world's current state (pure: for recorders).

@@ -254,6 +254,7 @@ PosedPath posed_path(const MuscleSpec& spec, char side, const MuscleContext& ctx
   out.origin_body = path.points.front().osim_body;
   out.insertion_body = path.points.back().osim_body;
   out.cut_length = path.cut_length;
+  out.hill = path.hill;
   if (mesh.wrap) out.points = wrap_path(out.points, posed_wraps(path, poses));
   return out;
 }
@@ -277,7 +278,7 @@ MuscleVolume build_muscle_volume(const MuscleSpec& spec, char side, const Muscle
   // 1. Path and AM50-scaled Hill parameters (bodies/paths/muscle_path.h, shared with the 1D muscles).
   const PosedPath pp = posed_path(spec, side, ctx, poses, mesh);
   mv.path = pp.points;
-  mv.hill = muscle_path(path_spec(spec), side, *ctx.model, *ctx.map, *ctx.reference, shape.specific_tension).hill;
+  mv.hill = pp.hill;
   const HillParameters& h = mv.hill;
 
   // 2. Centre line.

@@ -153,6 +153,7 @@ struct PosedPath {
   std::vector<Vec3> points;
   std::string origin_body, insertion_body;
   double cut_length = 0.0;   ///< length of the path part removed by end_body, in the reference pose [m]
+  HillParameters hill;       ///< the path's AM50-scaled Hill parameters (bodies/paths/muscle_path.h)
 };
 PosedPath posed_path(const MuscleSpec& spec, char side, const MuscleContext& ctx, const FramePoses& poses,
                      const MeshSettings& mesh);

@@ -33,6 +33,25 @@ double path_length(const Vec3& a, const std::vector<Vec3>& w, const Vec3& b) {
   return L + (b - prev).norm();
 }
 
+
+/// The closed-form wrap of a -> b over the cylinder of radius r about z through the origin, on the +y side
+/// (clockwise): tangent length from a, polar angles of the tangent points, wrap angle, unrolled in-plane length.
+struct OverPlusY {
+  double la = 0.0, th1 = 0.0, th2 = 0.0, dth = 0.0, unrolled = 0.0;
+};
+OverPlusY over_plus_y(const Vec3& a, const Vec3& b, double r) {
+  const Eigen::Vector2d pa(a.x(), a.y()), pb(b.x(), b.y());
+  OverPlusY w;
+  w.la = std::sqrt(pa.squaredNorm() - r * r);
+  const double lb = std::sqrt(pb.squaredNorm() - r * r);
+  w.th1 = std::atan2(pa.y(), pa.x()) - std::acos(r / pa.norm());
+  w.th2 = std::atan2(pb.y(), pb.x()) + std::acos(r / pb.norm());
+  w.dth = w.th1 - w.th2;
+  while (w.dth < 0) w.dth += 2 * std::numbers::pi;
+  w.unrolled = w.la + r * w.dth + lb;
+  return w;
+}
+
 }  // namespace
 
 TEST(WrapCylinder, SymmetricWrapMatchesTheAnalyticLength) {
@@ -54,14 +73,8 @@ TEST(WrapCylinder, HelicalWrapIsAGeodesic) {
   const Vec3 a(-0.15, 0.01, 0.0), b(0.12, 0.02, 0.1);
   const auto w = wrap_segment(a, b, cylinder(r, "all"), 0.002);
   ASSERT_FALSE(w.empty());
-  const Eigen::Vector2d pa(a.x(), a.y()), pb(b.x(), b.y());
-  const double la = std::sqrt(pa.squaredNorm() - r * r), lb = std::sqrt(pb.squaredNorm() - r * r);
-  // Arc between the tangent points of the chosen (shorter, +y) side.
-  const double th1 = std::atan2(pa.y(), pa.x()) - std::acos(r / pa.norm());
-  const double th2 = std::atan2(pb.y(), pb.x()) + std::acos(r / pb.norm());
-  double dth = th1 - th2;
-  while (dth < 0) dth += 2 * std::numbers::pi;
-  const double L2 = la + r * dth + lb;
+  const OverPlusY w2 = over_plus_y(a, b, r);
+  const double L2 = w2.unrolled;
   EXPECT_NEAR(path_length(a, w, b), std::hypot(L2, b.z() - a.z()), 1e-5);
   for (const auto& p : w) EXPECT_GT(p.y(), 0.0);  // the shorter side
 }
@@ -202,13 +215,8 @@ TEST(WrapGeodesic, HelicalWrapWithAnAxialRise) {
   const Vec3 a(-0.15, 0.01, 0.0), b(0.12, 0.02, rise);
   const WrapGeodesic g = wrap_geodesic(a, b, cylinder(r, "all"));
   ASSERT_TRUE(g.wrapped);
-  const Eigen::Vector2d pa(a.x(), a.y()), pb(b.x(), b.y());
-  const double la = std::sqrt(pa.squaredNorm() - r * r), lb = std::sqrt(pb.squaredNorm() - r * r);
-  const double th1 = std::atan2(pa.y(), pa.x()) - std::acos(r / pa.norm());
-  const double th2 = std::atan2(pb.y(), pb.x()) + std::acos(r / pb.norm());
-  double dth = th1 - th2;
-  while (dth < 0) dth += 2 * std::numbers::pi;
-  const double L2 = la + r * dth + lb;
+  const OverPlusY w2 = over_plus_y(a, b, r);
+  const double la = w2.la, th1 = w2.th1, th2 = w2.th2, dth = w2.dth, L2 = w2.unrolled;
   EXPECT_EQ(g.direction, -1.0);  // clockwise: over +y
   EXPECT_NEAR(g.angle, dth, 1e-12);
   EXPECT_NEAR(g.unrolled, L2, 1e-12);
