@@ -1,4 +1,4 @@
-// pedimpact run SCENARIO.yaml [-o DIR] [--set key.path=value ...]
+// pedimpact run SCENARIO.yaml [-o DIR] [--set key.path=value ...] [--data DIR]
 #include <cstdio>
 #include <filesystem>
 
@@ -19,6 +19,7 @@ struct RunArgs {
   std::vector<std::string> scenarios;
   std::string out_dir;
   std::vector<std::string> overrides;
+  std::string data_dir;
   bool no_report = false;
 };
 
@@ -35,13 +36,18 @@ void add_run_command(CLI::App& app, Registry& reg) {
   sub->add_option("--set", args->overrides, "Override a key: --set vehicle.speed_kmh=40 (repeatable)")
       ->type_name("KEY.PATH=VALUE");
   sub->add_flag("--no-report", args->no_report, "Do not write report.html");
+  sub->add_option("--data", args->data_dir,
+                  "Data directory with bodies/, vehicles/ and injury/ (e.g. a copy with changed materials) [the "
+                  "source tree's data/]")
+      ->check(CLI::ExistingDirectory);
   sub->footer(
       "Outputs: summary.json (status, injury metrics, resolved scenario), trajectories.csv, joints.csv, "
       "timeseries.csv, run.log, report.html.\nExit codes: 0 normal termination, 1 error termination, 2 bad input.");
   reg.add(sub, [args]() -> int {
     // Every scenario is loaded and validated before any output directory is touched: bad input writes nothing.
     std::vector<scenarios::Scenario> list;
-    for (const auto& f : args->scenarios) list.push_back(scenarios::load_scenario(f, args->overrides));
+    const std::string data = args->data_dir.empty() ? scenarios::RunOptions{}.data_dir : args->data_dir;
+    for (const auto& f : args->scenarios) list.push_back(scenarios::load_scenario(f, args->overrides, data));
     const bool many = list.size() > 1;
     catch_signals();
     int failed = 0;
@@ -55,6 +61,7 @@ void add_run_command(CLI::App& app, Registry& reg) {
         out.log().info("scenario {} ({}), overrides: {}", s.name, s.source, fmt::join(args->overrides, " "));
         scenarios::RunOptions opt;
         opt.report = !args->no_report;
+        opt.data_dir = data;
         opt.on_sample = [&progress](double t) {
           progress.update(t);
           return !interrupted();

@@ -36,7 +36,15 @@ struct SoftFacts {
   std::size_t bodies = 0, nodes = 0, tets = 0, anchors = 0;
   double mass_kg = 0.0;
   std::optional<double> min_volume_ratio;  ///< smallest J over the run (checked every step) [-]
+  double min_volume_ratio_t_s = 0.0;       ///< when it was reached [s]
+  std::string min_volume_ratio_muscle;     ///< the soft muscle whose tetrahedron it is
   double anchor_error_max_m = 0.0;         ///< largest anchor separation over the run [m]
+  /// Node-bone contact (bodies/soft/bone_contact.h): deepest node penetration into a bone over the run [m], the
+  /// nodes that came nearer than half the bone radius to a bone's axis (passed it), and the nodes moved out of
+  /// their bones before the run (the rest state made contact-free).
+  std::optional<double> bone_penetration_max_m;
+  int nodes_passed_bone = 0;
+  int carved_nodes = 0;
   double stable_substep_s = 0.0;
   std::string stable_substep_body;
   int substeps_needed = 0;

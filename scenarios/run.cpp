@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "bodies/soft/body_muscles.h"
+#include "bodies/soft/bone_contact.h"
 #include "engine/core/error.h"
 #include "scenarios/recorders.h"
 #include "scenarios/run_report.h"
@@ -24,6 +25,8 @@ using Clock = std::chrono::steady_clock;
 /// soft bodies' smallest volume ratio and largest anchor error over the run).
 struct Health {
   double j_min = std::numeric_limits<double>::infinity();  ///< [-]
+  double j_min_t = 0.0;                                    ///< when J reached j_min [s]
+  std::string j_min_muscle;                                ///< the soft muscle that holds j_min
   double anchor_error_max = 0.0;                           ///< [m]
 
   void check(const Sim& sim) {
@@ -32,16 +35,24 @@ struct Health {
       throw NumericalError(
           fmt::format("the solution is no longer finite at t = {:.6f} s (step {})", w.time(), w.step_count()));
     if (sim.soft.ids.empty()) return;
-    const double j = bodies::soft::soft_min_volume_ratio(w, sim.soft);
-    j_min = std::min(j_min, j);
-    anchor_error_max = std::max(anchor_error_max, bodies::soft::soft_anchor_error_max(w, sim.soft));
-    if (!(j > 0.0)) {
-      std::string which;
-      for (std::size_t k = 0; k < sim.soft.ids.size(); ++k)
-        if (w.soft_min_volume_ratio(sim.soft.ids[k]) == j) which = sim.soft.names[k];
-      throw NumericalError(fmt::format("a tetrahedron of the soft muscle '{}' inverted at t = {:.6f} s (volume ratio J = {:.3g})",
-                                       which, w.time(), j));
+    double j = std::numeric_limits<double>::infinity();
+    std::size_t which = 0;
+    for (std::size_t k = 0; k < sim.soft.ids.size(); ++k) {
+      const double jk = w.soft_min_volume_ratio(sim.soft.ids[k]);
+      if (!(jk >= j)) {  // a NaN counts as the smallest
+        j = jk;
+        which = k;
+      }
     }
+    if (!(j >= j_min)) {
+      j_min = j;
+      j_min_t = w.time();
+      j_min_muscle = sim.soft.names[which];
+    }
+    anchor_error_max = std::max(anchor_error_max, bodies::soft::soft_anchor_error_max(w, sim.soft));
+    if (!(j > 0.0))
+      throw NumericalError(fmt::format("a tetrahedron of the soft muscle '{}' inverted at t = {:.6f} s (volume ratio J = {:.3g})",
+                                       sim.soft.names[which], w.time(), j));
   }
 };
 
@@ -104,8 +115,17 @@ void put_facts(const Sim& sim, const Health& health, RunResult& r) {
   sf.tets = sim.soft.tets;
   sf.anchors = sim.soft.anchors;
   sf.mass_kg = sim.soft_mass_kg();
-  if (std::isfinite(health.j_min)) sf.min_volume_ratio = health.j_min;
+  if (std::isfinite(health.j_min) || std::isnan(health.j_min)) {
+    sf.min_volume_ratio = health.j_min;
+    sf.min_volume_ratio_t_s = health.j_min_t;
+    sf.min_volume_ratio_muscle = health.j_min_muscle;
+  }
   sf.anchor_error_max_m = health.anchor_error_max;
+  sf.carved_nodes = plan.carved_nodes;
+  if (sim.bone_contact) {
+    sf.bone_penetration_max_m = sim.bone_contact->max_penetration();
+    sf.nodes_passed_bone = sim.bone_contact->passed_nodes();
+  }
   sf.stable_substep_s = plan.h_stable;
   sf.stable_substep_body = plan.h_stable_body;
   sf.substeps_needed = plan.substeps(sim.settings.dt);

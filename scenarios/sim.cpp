@@ -5,6 +5,8 @@
 #include <filesystem>
 
 #include "bodies/load.h"
+#include "bodies/soft/bone_contact.h"
+#include "bodies/soft/tendon_strands.h"
 #include "bodies/posture.h"
 #include "engine/core/error.h"
 #include "engine/core/units.h"
@@ -37,6 +39,7 @@ void plan_soft_legs(Sim& sim, const bodies::soft::MuscleLibrary& lib, const bodi
   if (s.body.muscle_mesh.cross_section_cells) mesh.cross_section_cells = *s.body.muscle_mesh.cross_section_cells;
   sim.soft_plan = bodies::soft::plan_soft_legs(lib, model, poses0, mesh);
   const auto& plan = *sim.soft_plan;
+  sim.tendon_laws = bodies::soft::make_tendon_laws(lib, plan);
   const int need = plan.substeps(dt);
   log.info("soft leg muscles: {} volumes, {} nodes, {} tetrahedra, {:.3f} kg ({} elements per length, {} cross-section "
            "cells); stable sub-step {:.3g} s (set by {}), {} sub-step(s) needed at dt = {:g} s",
@@ -108,19 +111,47 @@ std::unique_ptr<vehicles::Vehicle> make_vehicle(Sim& sim, spdlog::logger& log) {
   return car;
 }
 
-/// Stage 5: the force elements, in the order they apply their loads: passive joints, ligaments, tethers, muscles,
-/// vehicle.
+/// Stage 5: the force elements, in the order they apply their loads: passive joints, ligaments, tethers, node-bone
+/// contact, tendon strands, muscles, vehicle.
 void make_elements(Sim& sim, spdlog::logger& log) {
   sim.elements.push_back(std::make_unique<bodies::PassiveJoints>(*sim.world, sim.body));
   sim.elements.push_back(std::make_unique<bodies::Ligaments>(sim.body));
   if (sim.soft_plan) {
     const auto& plan = *sim.soft_plan;
     auto tethers = std::make_unique<bodies::soft::TetherLoads>(
-        bodies::soft::make_tethers(*sim.world, sim.body, sim.soft, plan.tether_frequency_hz, plan.tether_damping_ratio),
-        sim.body, sim.soft);
-    log.info("soft leg muscles: {} anchors, {} confinement tethers ({:g} Hz, damping ratio {:g}; materials.yaml tether)",
-             sim.soft.anchors, tethers->tethers().links.size(), plan.tether_frequency_hz, plan.tether_damping_ratio);
+        bodies::soft::make_tethers(*sim.world, sim.body, sim.soft, plan.tether), sim.body, sim.soft);
+    log.info("soft leg muscles: {} anchors, {} confinement tethers ({:g} Hz, damping ratio {:g}, {} nodes{}; "
+             "materials.yaml tether)",
+             sim.soft.anchors, tethers->tethers().links.size(), plan.tether.frequency_hz, plan.tether.damping_ratio,
+             plan.tether.surface_only ? "surface" : plan.tether.belly_only ? "belly" : "all free", plan.tether.free_along_fibre ? ", free along the fibre" : "");
     sim.elements.push_back(std::move(tethers));
+    if (plan.bone_contact_frequency_hz > 0.0) {
+      bodies::soft::BoneContactSettings bc;
+      bc.frequency_hz = plan.bone_contact_frequency_hz;
+      bc.damping_ratio = plan.bone_contact_damping_ratio;
+      auto contact = std::make_unique<bodies::soft::BoneContactLoads>(
+          bodies::soft::make_bone_contacts(*sim.world, sim.body, sim.soft, bc));
+      int inside = 0;
+      double deepest = 0.0, shift = 0.0;
+      for (const auto& o : plan.overlaps) {
+        inside += o.nodes;
+        deepest = std::max(deepest, o.deepest);
+        shift = std::max(shift, o.shift);
+      }
+      log.info("soft leg muscles: node-bone contact with their own legs' bones ({} shapes, {:g} Hz, damping ratio {:g}; "
+               "rho = {:.2f} at dt); at t = 0 {} nodes of {} volumes lay inside their bones (deepest {:.1f} mm): "
+               "sections moved off the bones by up to {:.1f} mm, {} nodes carved",
+               contact->contacts().shapes.size(), bc.frequency_hz, bc.damping_ratio,
+               bodies::soft::bone_contact_rho(bc, sim.settings.dt), inside, plan.overlaps.size(), 1e3 * deepest,
+               1e3 * shift, plan.carved_nodes);
+      sim.bone_contact = contact.get();
+      sim.elements.push_back(std::move(contact));
+    }
+    auto tendons = std::make_unique<bodies::soft::TendonStrandLoads>(bodies::soft::make_tendon_strands(plan),
+                                                                      sim.tendon_laws, sim.soft, *sim.world);
+    log.info("soft leg muscles: {} tendon strands (the SEE law of each muscle; stability rho = {:.2f} at dt, set by {})",
+             tendons->strands().size(), tendons->stability().rho, tendons->stability().muscle);
+    sim.elements.push_back(std::move(tendons));
   }
   if (sim.line_plan) sim.elements.push_back(make_line_muscles(sim, log));
   if (sim.scenario.vehicle) sim.elements.push_back(make_vehicle(sim, log));

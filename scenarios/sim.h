@@ -18,10 +18,15 @@
 #include "bodies/model.h"
 #include "bodies/passive_joints.h"
 #include "bodies/soft/body_muscles.h"
+#include "bodies/soft/tendon_strands.h"
 #include "engine/api/force_element.h"
 #include "engine/api/world.h"
 #include "scenarios/scenario.h"
 #include "vehicles/vehicle.h"
+
+namespace ped::bodies::soft {
+class BoneContactLoads;
+}
 
 namespace spdlog {
 class logger;
@@ -65,7 +70,12 @@ struct Sim {
   std::optional<bodies::lines::LinePlan> line_plan;
   std::unique_ptr<muscles::MuscleIntegratorContext> muscle_context;
   bodies::lines::MuscleLines* muscles = nullptr;
-  /// Applied in this order every step (passive joints, ligaments, tethers, muscles, vehicle).
+  /// The soft legs' tendon laws (the SEE of each volume's muscle; bodies/soft/tendon_strands.h).
+  std::vector<bodies::soft::TendonLaw> tendon_laws;
+  /// The node-bone contact of the soft legs (owned by `elements`; null without soft muscles).
+  const bodies::soft::BoneContactLoads* bone_contact = nullptr;
+  /// Applied in this order every step (passive joints, ligaments, tethers, node-bone contact, tendons, muscles,
+  /// vehicle).
   std::vector<std::unique_ptr<engine::ForceElement>> elements;
   Controller controller;  ///< empty: no actuator
   Controls controls;

@@ -39,7 +39,16 @@ void put_run(const RunResult& r, json& sm) {
     sm["soft_mass_kg"] = s.mass_kg;
     sm["bone_mass_kg"] = f.bone_mass_kg;
     sm["soft_min_volume_ratio"] = s.min_volume_ratio ? finite_or_null(*s.min_volume_ratio) : json();
+    if (s.min_volume_ratio) {
+      sm["soft_min_volume_ratio_t_s"] = s.min_volume_ratio_t_s;
+      sm["soft_min_volume_ratio_muscle"] = s.min_volume_ratio_muscle;
+    }
     sm["soft_anchor_error_max_m"] = s.anchor_error_max_m;
+    if (s.bone_penetration_max_m) {
+      sm["soft_bone_penetration_max_m"] = *s.bone_penetration_max_m;
+      sm["soft_nodes_passed_bone"] = s.nodes_passed_bone;
+      sm["soft_nodes_moved_out_of_bones"] = s.carved_nodes;
+    }
     sm["soft_stable_substep_s"] = s.stable_substep_s;
     sm["soft_stable_substep_body"] = s.stable_substep_body;
     sm["soft_substeps_needed"] = s.substeps_needed;

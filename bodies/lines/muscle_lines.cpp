@@ -140,15 +140,7 @@ int LinePlan::substeps(double dt) const {
 }
 
 muscles::EhtmParameters active_ehtm_parameters(const soft::MuscleLibrary& lib, const paths::MusclePath& path) {
-  muscles::EhtmParameters p = muscles::load_parameter_set(lib.active.parameter_set, muscles::ModelKind::ehtm).ehtm;
-  p.name = path.name;
-  p.f_max = path.hill.f_max;
-  p.l_ce_opt = path.hill.l_opt;
-  p.l_see0 = path.hill.l_slack;
-  p.df_see0 = lib.active.df_see0_per_f_max * path.hill.f_max;
-  p.pcsa = path.hill.pcsa;
-  muscles::validate(p);
-  return p;
+  return soft::ehtm_parameters(lib, path.name, path.hill);
 }
 
 LinePlan plan_muscle_lines(const soft::MuscleLibrary& lib, const BodyModel& model, const std::vector<bodies::Pose>& poses0,

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <map>
 #include <numbers>
 
+#include "bodies/soft/bone_contact.h"
 #include "bodies/soft/stability.h"
 #include "engine/core/error.h"
 
@@ -13,6 +15,100 @@ namespace ped::bodies::soft {
 namespace {
 
 const Segment& seg(const BodyModel& m, const std::string& name) { return m.segment(name); }
+
+/// Unit fibre direction per node: the normalised sum of the fibre directions of the node's tetrahedra.
+std::vector<Vec3> node_fibres(const MuscleVolume& v) {
+  std::vector<Vec3> f(v.mesh().nodes.size(), Vec3::Zero());
+  for (std::size_t t = 0; t < v.mesh().tets.size(); ++t)
+    for (int n : v.mesh().tets[t]) f[static_cast<std::size_t>(n)] += v.tet_fibre[t];
+  for (auto& x : f)
+    if (x.norm() > 0.0) x.normalize();
+  return f;
+}
+
+/// Deepest overlap r - d [m] of the given nodes (displaced by `offset` [m]) with the bones, and the shape of it
+/// (-1: none inside).
+std::pair<double, int> deepest_overlap(const std::vector<Vec3>& x, const std::vector<int>& nodes, const Vec3& offset,
+                                       const std::vector<BoneGeometry>& shapes) {
+  std::pair<double, int> out{0.0, -1};
+  for (int n : nodes)
+    for (std::size_t g = 0; g < shapes.size(); ++g) {
+      const double pen = shapes[g].radius - closest_on_axis(x[static_cast<std::size_t>(n)] + offset, shapes[g]).distance;
+      if (pen > out.first) out = {pen, static_cast<int>(g)};
+    }
+  return out;
+}
+
+/// Builds the inner sections of a volume around its bones: each section (not the anchored end sections) whose
+/// nodes lie inside a bone moves rigidly away from it, along the perpendicular from the bone's axis to the
+/// section's centre, by the smallest distance that clears every node by `margin` [m] (bisection; repeated for a
+/// second bone), so that the section keeps its shape and its tetrahedra their quality. A section that would move
+/// by more than 1.5 times its half-width stays (its nodes are carved afterwards). Returns the largest shift [m].
+double shift_sections_off_bones(MuscleVolume& v, const std::vector<BoneGeometry>& shapes, double margin) {
+  auto& x = v.swept.mesh.nodes;
+  const int c = v.swept.cells;
+  double largest = 0.0;
+  std::vector<BoneGeometry> grown = shapes;  // clearance: outside r + margin
+  for (auto& g : grown) g.radius += margin;
+  for (int k = 1; k < v.swept.layers; ++k) {
+    std::vector<int> nodes;
+    Vec3 centre = Vec3::Zero();
+    for (int j = 0; j <= c; ++j)
+      for (int i = 0; i <= c; ++i) {
+        nodes.push_back(v.swept.node(i, j, k));
+        centre += x[static_cast<std::size_t>(nodes.back())];
+      }
+    centre /= static_cast<double>(nodes.size());
+    double half_width = 0.0;
+    for (int n : nodes) half_width = std::max(half_width, (x[static_cast<std::size_t>(n)] - centre).norm());
+    Vec3 total = Vec3::Zero();
+    for (int pass = 0; pass < 3; ++pass) {
+      const auto [pen, g] = deepest_overlap(x, nodes, total, grown);
+      if (g < 0) break;
+      const AxisPoint ap = closest_on_axis(centre + total, shapes[static_cast<std::size_t>(g)]);
+      Vec3 u = centre + total - ap.closest;
+      const Vec3 axis = shapes[static_cast<std::size_t>(g)].b - shapes[static_cast<std::size_t>(g)].a;
+      if (axis.norm() > 0.0) u -= u.dot(axis.normalized()) * axis.normalized();  // across the bone
+      if (!(u.norm() > 1e-9)) break;
+      u.normalize();
+      double lo = 0.0, hi = 1.5 * half_width - total.norm();
+      if (hi <= 0.0 || deepest_overlap(x, nodes, total + hi * u, grown).second >= 0) break;  // too far: carve instead
+      for (int it = 0; it < 30; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        (deepest_overlap(x, nodes, total + mid * u, grown).second >= 0 ? lo : hi) = mid;
+      }
+      total += hi * u;
+    }
+    for (int n : nodes) x[static_cast<std::size_t>(n)] += total;
+    largest = std::max(largest, total.norm());
+  }
+  return largest;
+}
+
+/// Stage 1b of plan_soft_legs (with node-bone contact): the nodes of each volume that lie inside its own leg's
+/// bones in the posture of t = 0 are moved out to the bone surface + margin [m] (carve_bone_overlaps), so that
+/// the rest state is contact-free and stress-free; the anchored end sections stay (they ride on the bones).
+void carve_volumes(SoftLegPlan& plan, const BodyModel& model, const std::vector<bodies::Pose>& poses, double margin) {
+  std::map<char, std::vector<BoneGeometry>> bones;
+  for (MuscleVolume& v : plan.legs.volumes) {
+    if (!bones.count(v.side)) bones[v.side] = leg_bone_geometry(model, poses, v.side);
+    const auto& shapes = bones[v.side];
+    std::vector<char> skip(v.mesh().nodes.size(), 0);
+    for (const NodeSet* set : {&v.origin, &v.insertion})
+      for (int n : set->nodes) skip[static_cast<std::size_t>(n)] = 1;
+    const BoneOverlapReport before = bone_overlaps(v.swept.mesh.nodes, shapes, skip);
+    if (before.nodes_inside == 0) continue;
+    const double shift = shift_sections_off_bones(v, shapes, margin);
+    const int carved = carve_bone_overlaps(v.swept.mesh.nodes, shapes, margin, skip);
+    plan.overlaps.push_back({v.name, before.nodes_inside, before.deepest, shift, carved});
+    plan.carved_nodes += carved;
+    for (std::size_t t = 0; t < v.mesh().tets.size(); ++t)
+      if (!(tet_volume(v.mesh(), static_cast<int>(t)) > 0.0))
+        throw NumericalError(fmt::format("muscle '{}': moving its nodes out of its bones inverted tetrahedron {} (a "
+                                         "node {:.1f} mm deep; finer mesh or another posture?)",
+                                         v.name, t, 1e3 * before.deepest));
+  }
+}
 
 /// Reference position (body-model frame) of a segment's frame origin.
 Vec3 origin_ref(const BodyModel& m, const std::string& name) { return seg(m, name).reference.p; }
@@ -103,11 +199,15 @@ int SoftLegPlan::substeps(double dt) const { return substeps_for(dt, h_stable); 
 SoftLegPlan plan_soft_legs(const MuscleLibrary& lib, const BodyModel& model, const std::vector<bodies::Pose>& poses,
                            const MeshSettings& mesh, const SoftLegOptions& options) {
   SoftLegPlan plan;
-  plan.tether_frequency_hz = lib.materials.tether_frequency_hz;
-  plan.tether_damping_ratio = lib.materials.tether_damping_ratio;
+  plan.tether = {lib.materials.tether_frequency_hz, lib.materials.tether_damping_ratio,
+                 lib.materials.tether_nodes == "surface", lib.materials.tether_nodes == "belly",
+                 lib.materials.tether_free_along_fibre};
   plan.bone_cover = lib.materials.bone_cover;
+  plan.bone_contact_frequency_hz = lib.materials.bone_contact_frequency_hz;
+  plan.bone_contact_damping_ratio = lib.materials.bone_contact_damping_ratio;
   const Am50Reference ref = am50_reference(model);
   plan.legs = build_leg_muscles(lib, ref, frame_poses(model, poses), mesh, options.sides);
+  if (plan.bone_contact_frequency_hz > 0.0) carve_volumes(plan, model, poses, lib.materials.bone_contact_carve_margin);
   plan.mass = mass_report(plan.legs.volumes);
 
   // Soft mass out of the bones.
@@ -195,6 +295,12 @@ SoftLegs add_soft_legs(engine::World& world, const AssembledBody& body, const So
     d.surface = options.surface;
     out.ids.push_back(world.add_soft_body(d));
     out.names.push_back(d.name);
+    out.node_fibre.push_back(node_fibres(v));
+    std::vector<char> belly(v.mesh().nodes.size(), 0);
+    for (std::size_t t = 0; t < v.mesh().tets.size(); ++t)
+      if (v.tet_zone[t] == Zone::belly)
+        for (int n : v.mesh().tets[t]) belly[static_cast<std::size_t>(n)] = 1;
+    out.node_belly.push_back(std::move(belly));
     out.nodes += d.nodes.size();
     out.tets += d.tets.size();
     out.anchors += d.anchors.size();
@@ -206,21 +312,27 @@ SoftLegs add_soft_legs(engine::World& world, const AssembledBody& body, const So
   return out;
 }
 
-Tethers make_tethers(const engine::World& world, const AssembledBody& body, const SoftLegs& legs, double frequency_hz,
-                     double damping_ratio) {
-  require(frequency_hz >= 0.0 && std::isfinite(frequency_hz), "soft-muscle tether", "frequency_hz", ">= 0 Hz",
-          frequency_hz, "Hz");
-  require(damping_ratio >= 0.0 && std::isfinite(damping_ratio), "soft-muscle tether", "damping_ratio", ">= 0",
-          damping_ratio);
+Tethers make_tethers(const engine::World& world, const AssembledBody& body, const SoftLegs& legs,
+                     const TetherSettings& settings) {
+  require(settings.frequency_hz >= 0.0 && std::isfinite(settings.frequency_hz), "soft-muscle tether", "frequency_hz",
+          ">= 0 Hz", settings.frequency_hz, "Hz");
+  require(settings.damping_ratio >= 0.0 && std::isfinite(settings.damping_ratio), "soft-muscle tether",
+          "damping_ratio", ">= 0", settings.damping_ratio);
   Tethers t;
-  if (frequency_hz == 0.0) return t;
+  if (settings.frequency_hz == 0.0) return t;
   const BodyModel& m = body.model;
   const std::vector<bodies::Pose> poses = segment_poses(world, body);
-  const double w = 2.0 * std::numbers::pi * frequency_hz;
+  const double w = 2.0 * std::numbers::pi * settings.frequency_hz;
   for (std::size_t k = 0; k < legs.ids.size(); ++k) {
     const auto& d = world.soft_body_desc(legs.ids[k]);
-    std::vector<char> anchored(d.nodes.size(), 0);
-    for (const auto& a : d.anchors) anchored[static_cast<std::size_t>(a.node)] = 1;
+    // 1 = tethered: free (not anchored) and, with surface_only, on the volume's surface
+    std::vector<char> tied(d.nodes.size(), settings.surface_only ? 0 : 1);
+    if (settings.surface_only)
+      for (const auto& tri : boundary_triangles(d.tets))
+        for (int n : tri) tied[static_cast<std::size_t>(n)] = 1;
+    for (const auto& a : d.anchors) tied[static_cast<std::size_t>(a.node)] = 0;
+    if (settings.belly_only && k < legs.node_belly.size())
+      for (std::size_t i = 0; i < tied.size(); ++i) tied[i] = tied[i] && legs.node_belly[k][i];
     // candidate segments: the muscle's leg (its collision group) and the pelvis
     std::vector<int> cand;
     for (std::size_t g = 0; g < m.segments.size(); ++g)
@@ -229,7 +341,7 @@ Tethers make_tethers(const engine::World& world, const AssembledBody& body, cons
         cand.push_back(static_cast<int>(g));
     const auto x = world.node_positions(legs.ids[k]);
     for (std::size_t i = 0; i < x.size(); ++i) {
-      if (anchored[i]) continue;
+      if (!tied[i]) continue;
       int best = cand.front();
       double dmin = std::numeric_limits<double>::infinity();
       for (int g : cand) {
@@ -243,8 +355,10 @@ Tethers make_tethers(const engine::World& world, const AssembledBody& body, cons
       }
       const engine::Pose X_WB = world.pose(body.bodies[static_cast<std::size_t>(best)]);
       const double mass = d.node_mass[i];
-      t.links.push_back({static_cast<int>(k), static_cast<int>(i), best, X_WB.inverse().transform(x[i]), mass * w * w,
-                         2.0 * damping_ratio * mass * w});
+      Vec3 fibre = Vec3::Zero();
+      if (settings.free_along_fibre && k < legs.node_fibre.size()) fibre = X_WB.inverse().rotate(legs.node_fibre[k][i]);
+      t.links.push_back({static_cast<int>(k), static_cast<int>(i), best, X_WB.inverse().transform(x[i]), fibre,
+                         mass * w * w, 2.0 * settings.damping_ratio * mass * w});
     }
   }
   return t;
@@ -266,8 +380,13 @@ void apply_tethers(engine::World& world, const AssembledBody& body, const SoftLe
     const engine::BodyState& sb = seg[static_cast<std::size_t>(l.segment)];
     const Vec3 target = sb.pose.transform(l.local);
     const Vec3 v_target = sb.linear_velocity + sb.angular_velocity.cross(target - sb.pose.position);  // World::point_velocity
-    const Vec3 d = target - x[static_cast<std::size_t>(l.soft)][static_cast<std::size_t>(l.node)];
-    const Vec3 dv = v_target - v[static_cast<std::size_t>(l.soft)][static_cast<std::size_t>(l.node)];
+    Vec3 d = target - x[static_cast<std::size_t>(l.soft)][static_cast<std::size_t>(l.node)];
+    Vec3 dv = v_target - v[static_cast<std::size_t>(l.soft)][static_cast<std::size_t>(l.node)];
+    if (l.fibre != Vec3::Zero()) {  // free along the fibre: only the components across it
+      const Vec3 f = sb.pose.rotate(l.fibre);
+      d -= d.dot(f) * f;
+      dv -= dv.dot(f) * f;
+    }
     const Vec3 f = l.k * d + l.c * dv;
     world.add_nodal_force(legs.ids[static_cast<std::size_t>(l.soft)], l.node, f);
     world.add_force(b, -f, target);

@@ -44,6 +44,17 @@ FramePoses frame_poses(const BodyModel& model, const std::vector<bodies::Pose>& 
 /// that name). Throws InputError if none.
 std::vector<int> frame_segments(const BodyModel& model, const std::string& frame);
 
+/// Confinement tethers (materials.yaml `tether`, see Tethers).
+struct TetherSettings {
+  double frequency_hz = 0.0;     ///< f [Hz]: natural frequency with the node's mass (0: no tethers)
+  double damping_ratio = 0.0;    ///< zeta [-]
+  bool surface_only = false;     ///< only the volumes' surface nodes (fascia, skin), not their interior
+  /// Only the nodes of belly tetrahedra (not the tendon and transition carriers, which the tendon strands and the
+  /// anchors hold: near a joint a tethered tendon node rides on the other bone and crushes the zone between).
+  bool belly_only = false;
+  bool free_along_fibre = false; ///< act only across the node's fibre direction (free for shortening)
+};
+
 struct SoftLegPlan {
   LegMuscles legs;
   MassReport mass;
@@ -52,8 +63,22 @@ struct SoftLegPlan {
   BodyModel model;                         ///< the input model with the soft mass taken out of the bones
   double h_stable = std::numeric_limits<double>::infinity();  ///< smallest stable sub-step of all bodies [s]
   std::string h_stable_body;               ///< the soft body that sets it
-  double tether_frequency_hz = 0.0;        ///< confinement tethers (materials.yaml tether) [Hz]
-  double tether_damping_ratio = 0.0;       ///< [-]
+  TetherSettings tether;                   ///< confinement tethers (materials.yaml tether)
+  double bone_contact_frequency_hz = 0.0;  ///< node-bone contact f [Hz] (materials.yaml bone_contact; 0: off)
+  double bone_contact_damping_ratio = 0.0; ///< zeta [-]
+  /// Nodes of a volume that lay inside its own leg's bones (femur, tibia pieces at periosteal radius, patella;
+  /// bone_contact.h leg_bone_geometry) in the posture of t = 0. They are moved out (materials.yaml
+  /// bone_contact.carve_margin_mm beyond the bone surface) in two stages: the inner sections move rigidly off the
+  /// bone (keeping their shape), then the nodes still inside are moved radially (carved). After it none lies inside.
+  struct Overlap {
+    std::string muscle;
+    int nodes = 0;         ///< nodes that were inside
+    double deepest = 0.0;  ///< deepest overlap r - d [m]
+    double shift = 0.0;    ///< largest rigid shift of a section [m]
+    int carved = 0;        ///< nodes still inside after the shifts, moved radially
+  };
+  std::vector<Overlap> overlaps;  ///< the volumes with any
+  int carved_nodes = 0;           ///< nodes carved (radially moved) in all volumes
   double bone_cover = 0.0;                 ///< materials.yaml vehicle_contact.bone_cover_mm [m]
   /// Sub-steps needed for a step dt [s] (>= 1).
   int substeps(double dt) const;
@@ -86,6 +111,11 @@ SoftLegPlan plan_soft_legs(const MuscleLibrary& lib, const BodyModel& model, con
 struct SoftLegs {
   std::vector<engine::SoftBodyId> ids;  ///< per volume of the plan
   std::vector<std::string> names;
+  /// Per soft body and node: the unit fibre direction in W at t = 0 (the mean of the fibre directions of the
+  /// node's tetrahedra, MuscleVolume::tet_fibre).
+  std::vector<std::vector<Vec3>> node_fibre;
+  /// Per soft body and node: 1 if the node belongs to a belly tetrahedron.
+  std::vector<std::vector<char>> node_belly;
   std::size_t nodes = 0, tets = 0, anchors = 0;
 };
 
@@ -96,15 +126,20 @@ SoftLegs add_soft_legs(engine::World& world, const AssembledBody& body, const So
                        const SoftLegOptions& options = {});
 
 /// Confinement tethers (STAND-IN for fascia, skin and surrounding tissue; data/bodies/am50/muscles/materials.yaml
-/// `tether`, UNCONFIRMED): every free (unanchored) node is tied to its rest position in the nearest segment of its
-/// leg (or the pelvis) by a spring-damper k = m (2 pi f)^2, c = 2 zeta m (2 pi f), with m the node's mass; the
-/// opposite load acts on the segment, so momentum is kept.
+/// `tether`, UNCONFIRMED): each tethered node (every free node, or with TetherSettings::surface_only only the
+/// volume's surface nodes: fascia and skin hold the outside, the matrix and the node-bone contact the inside; with
+/// TetherSettings::belly_only only the nodes of belly tetrahedra) is
+/// tied to its rest position in the nearest segment of its leg (or the pelvis) by a spring-damper
+/// k = m (2 pi f)^2, c = 2 zeta m (2 pi f), with m the node's mass; with TetherSettings::free_along_fibre only the
+/// components across the node's fibre direction (carried in the segment's frame) act, so that a tether does not
+/// resist the muscle's shortening. The opposite load acts on the segment, so momentum is kept.
 struct Tethers {
   struct Link {
     int soft = 0;            ///< index into SoftLegs::ids
     int node = 0;
     int segment = 0;         ///< body-model segment (index into AssembledBody::bodies)
     Vec3 local = Vec3::Zero();  ///< the node's rest position in the segment's engine body frame [m]
+    Vec3 fibre = Vec3::Zero();  ///< unit fibre direction in that frame; zero: the tether acts in every direction
     double k = 0.0, c = 0.0;    ///< [N/m], [N*s/m]
   };
   std::vector<Link> links;
@@ -112,9 +147,10 @@ struct Tethers {
   double dissipated = 0.0;  ///< work of the tether dampers since the start [J] (dt c |v_rel|^2 per step)
 };
 
-/// Tethers for every free node (none if frequency_hz is 0). Call after add_soft_legs(), before the first step.
-Tethers make_tethers(const engine::World& world, const AssembledBody& body, const SoftLegs& legs, double frequency_hz,
-                     double damping_ratio);
+/// Tethers for the free nodes the settings select (none if the frequency is 0). Call after add_soft_legs(),
+/// before the first step. Throws InputError for a negative or non-finite frequency or damping ratio.
+Tethers make_tethers(const engine::World& world, const AssembledBody& body, const SoftLegs& legs,
+                     const TetherSettings& settings);
 /// Applies the tether loads for the next step of length dt [s] and updates the energy bookkeeping.
 void apply_tethers(engine::World& world, const AssembledBody& body, const SoftLegs& legs, Tethers& tethers, double dt);
 

@@ -84,6 +84,12 @@ TissueMaterials read_tissue_materials(const config::Value& root) {
   const config::Value te = root["tether"];
   t.tether_frequency_hz = te["frequency_hz"].number_or(0.0, config::between(0.0, 1000.0, "Hz"));
   t.tether_damping_ratio = te["damping_ratio"].number_or(0.0, config::between(0.0, 2.0));
+  t.tether_nodes = te["nodes"].choice_or("all", {"all", "surface", "belly"});
+  t.tether_free_along_fibre = te["free_along_fibre"].boolean_or(false);
+  const config::Value bc = root["bone_contact"];
+  t.bone_contact_frequency_hz = bc["frequency_hz"].number_or(0.0, config::between(0.0, 5000.0, "Hz"));
+  t.bone_contact_damping_ratio = bc["damping_ratio"].number_or(0.0, config::between(0.0, 2.0));
+  t.bone_contact_carve_margin = bc["carve_margin_mm"].number_or(0.0, config::between(0.0, 10.0, "mm")) * 1e-3;
   t.bone_cover = root["vehicle_contact"]["bone_cover_mm"].number_or(0.0, config::between(0.0, 100.0, "mm")) * 1e-3;
   return t;
 }

@@ -53,10 +53,23 @@ struct TissueMaterials {
   double safety = 0.9;
   bool cap_stiff_tissues = true;
   /// Confinement tether (materials.yaml `tether`; STAND-IN for the fascia, skin and surrounding tissue that hold a
-  /// muscle on its bones, UNCONFIRMED): every free node is pulled towards its rest position in its nearest bone
-  /// piece by a spring-damper of this natural frequency [Hz] (0: off) and damping ratio [-] with the node's mass.
+  /// muscle on its bones, UNCONFIRMED): free nodes are pulled towards their rest position in their nearest bone
+  /// piece by a spring-damper of this natural frequency f [Hz] (0: off) and damping ratio zeta [-] with the node's
+  /// mass (body_muscles.h Tethers).
   double tether_frequency_hz = 0.0;
   double tether_damping_ratio = 0.0;
+  /// `tether.nodes`: which free nodes are tethered: "all", "surface" (the volume's surface nodes: fascia, skin; the
+  /// interior is held by the matrix and the node-bone contact) or "belly" (the nodes of belly tetrahedra).
+  std::string tether_nodes = "all";
+  /// `tether.free_along_fibre`: the tether acts only across the local fibre direction, so that it does not resist
+  /// a muscle's shortening or lengthening.
+  bool tether_free_along_fibre = false;
+  /// Node-bone contact inside the leg (materials.yaml `bone_contact`, bone_contact.h): penalty frequency f [Hz]
+  /// (0: off) and damping ratio zeta [-] with the node's mass, and the clearance [m] to which the nodes that lie
+  /// inside their own leg's bones in the posture of t = 0 are moved (carved) so that the rest state is contact-free.
+  double bone_contact_frequency_hz = 0.0;
+  double bone_contact_damping_ratio = 0.0;
+  double bone_contact_carve_margin = 0.0;
   /// Soft-tissue cover of the bones where the vehicle meets them under soft muscles (materials.yaml
   /// `vehicle_contact.bone_cover_mm`, UNCONFIRMED) [m]: with the soft leg muscles the vehicle touches the muscle
   /// volumes node by node and the long-bone pieces as capsules of the bone's periosteal radius plus this cover.

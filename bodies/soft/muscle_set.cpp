@@ -1,6 +1,7 @@
 #include "bodies/soft/muscle_set.h"
 
 #include "engine/core/config.h"
+#include "muscles/parameter_sets.h"
 #include "engine/core/error.h"
 
 #ifndef PED_DATA_DIR
@@ -128,6 +129,18 @@ MassReport mass_report(const std::vector<MuscleVolume>& volumes) {
     r.tets += v.mesh().tets.size();
   }
   return r;
+}
+
+muscles::EhtmParameters ehtm_parameters(const MuscleLibrary& lib, const std::string& name, const HillParameters& hill) {
+  muscles::EhtmParameters p = muscles::load_parameter_set(lib.active.parameter_set, muscles::ModelKind::ehtm).ehtm;
+  p.name = name;
+  p.f_max = hill.f_max;
+  p.l_ce_opt = hill.l_opt;
+  p.l_see0 = hill.l_slack;
+  p.df_see0 = lib.active.df_see0_per_f_max * hill.f_max;
+  p.pcsa = hill.pcsa;
+  muscles::validate(p);
+  return p;
 }
 
 }  // namespace ped::bodies::soft

@@ -10,6 +10,7 @@
 #include "bodies/soft/material.h"
 #include "bodies/soft/muscle_volume.h"
 #include "bodies/paths/osim.h"
+#include "muscles/ehtm.h"
 
 namespace ped::config {
 class Value;
@@ -54,6 +55,12 @@ std::string default_muscle_directory();
 /// Loads osim_map.yaml, muscles.yaml, materials.yaml and the OpenSim model they name. Every file's unknown
 /// keys and bad values are reported together (InputError).
 MuscleLibrary load_muscle_library(const std::string& directory = default_muscle_directory());
+
+/// The EHTM parameters of a body muscle named `name` with the AM50-scaled Hill parameters `hill`: the library's
+/// parameter set (muscles.yaml active_model.parameter_set) with F_max [N], l_CE,opt [m], l_SEE,0 [m], PCSA [m^2] of
+/// `hill` and ΔF_SEE,0 = df_see0_per_f_max · F_max [N]. The one rule of the 1D lines (bodies/lines), the soft volumes'
+/// tendon strands (tendon_strands.h) and the hybrid fibres. Throws InputError for parameters out of range.
+muscles::EhtmParameters ehtm_parameters(const MuscleLibrary& lib, const std::string& name, const HillParameters& hill);
 
 /// Reads the scenario keys elements_per_length and cross_section_cells (e.g. of body.muscle_mesh) on top
 /// of the defaults; an absent node keeps the defaults.

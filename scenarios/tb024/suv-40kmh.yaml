@@ -7,9 +7,14 @@ body:
   posture: tb024_midstance
   struck_side: right
   # The rigid body (about 1 s per run); --set body.soft_muscles=true adds the soft leg-muscle volumes (the bullet
-  # default; about 50 s per run with the library's 12/3 mesh, about 20 s with --set body.muscle_mesh.
-  # elements_per_length=8 --set body.muscle_mesh.cross_section_cells=2, see paper-fcr-20kmh.yaml).
+  # default) with the impact mesh below: 8 elements per length, 2 x 2 cross-section cells, about 13 s per run (the
+  # paper case's mesh study, paper-fcr-20kmh.yaml). All 12 TB024 cases and the FCR at 60 km/h end in normal
+  # termination with it (bench/scenarios/soft_impact_matrix.sh, docs/soft-muscles.md "At impact"); the library's
+  # 12/3 mesh does not hold every case yet.
   soft_muscles: false
+  muscle_mesh:
+    elements_per_length: 8
+    cross_section_cells: 2
 vehicle:
   type: suv
   speed_kmh: 40

@@ -18,3 +18,19 @@ ped_add_test(NAME bodies_soft_muscle_set_regression_test SOURCES muscle_set_regr
 # body_muscles_test: the unit test of body_muscles.cpp (bookkeeping and an input error, no outside reference).
 ped_add_test(NAME bodies_soft_body_muscles_test SOURCES body_muscles_test.cpp LIBS ped::soft_muscles ped::engine
              LABELS unit)
+# tendon_strands_test: the unit test of tendon_strands.cpp (chains, the SEE law against muscles::Ehtm, forces against
+# the energy gradient, energy bookkeeping, the explicit-stability measure of the shipped meshes).
+ped_add_test(NAME bodies_soft_tendon_strands_test SOURCES tendon_strands_test.cpp LIBS ped::soft_muscles ped::engine
+             LABELS unit)
+# bone_contact_test: the unit test of bone_contact.cpp (the contact law on a capsule and a sphere, reaction and
+# moment on the bone through a world, energy bookkeeping, overlap report and carving, the stability check).
+ped_add_test(NAME bodies_soft_bone_contact_test SOURCES bone_contact_test.cpp LIBS ped::soft_muscles ped::engine
+             LABELS unit)
+# bone_contact_plate_test: issue 13's check (a volume pressed on its bone by a rigid plate at 5 kN: no node passes
+# the bone, no element inverts; without the contact the nodes pass) and the shipped library's reference overlaps.
+ped_add_test(NAME bodies_soft_bone_contact_plate_test SOURCES bone_contact_plate_test.cpp LIBS ped::soft_muscles
+             ped::engine LABELS validation)
+# tendon_load_path_test: issue 13's check of the tendon load path (pulled muscle volumes in the Bullet world: the force
+# at the origin bone and the strands' share and strain against the EHTM SEE law).
+ped_add_test(NAME bodies_soft_tendon_load_path_test SOURCES tendon_load_path_test.cpp LIBS ped::soft_muscles ped::engine
+             LABELS validation)

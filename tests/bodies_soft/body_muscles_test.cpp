@@ -7,6 +7,7 @@
 //  * every origin / insertion node is anchored to a bone piece of its frame, the nearest one; the soft bodies
 //    take their leg's collision group; zone materials reach the engine (one material index per tetrahedron).
 #include "bodies/soft/body_muscles.h"
+#include "bodies/soft/bone_contact.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -84,7 +85,9 @@ TEST(BodyMuscles, SoftMassComesOutOfTheBonesAndAnchorsSitOnTheirBones) {
     }
   }
   EXPECT_GT(plan.h_stable, 0.0);
-  EXPECT_EQ(plan.substeps(1e-4), 1) << "stable sub-step " << plan.h_stable << " s set by " << plan.h_stable_body;
+  // nearly incompressible belly (nu = 0.499, materials.yaml): 2 sub-steps at dt = 1e-4 s at the library's 12/3 mesh,
+  // as the bone springs need anyway
+  EXPECT_EQ(plan.substeps(1e-4), 2) << "stable sub-step " << plan.h_stable << " s set by " << plan.h_stable_body;
   for (const auto& b : plan.bodies) {
     EXPECT_EQ(b.desc.tet_material.size(), b.desc.tets.size()) << b.desc.name;
     EXPECT_EQ(b.desc.materials.size(), 3u);
@@ -97,6 +100,32 @@ TEST(BodyMuscles, SoftMassComesOutOfTheBonesAndAnchorsSitOnTheirBones) {
   auto world = ped::engine::make_world(ws);
   const AssembledBody body = assemble(*world, plan.model, poses);
   const SoftLegs legs = add_soft_legs(*world, body, plan);
+  // Node-bone contact (issue 13): in the TB024 mid-stance posture some nodes of the swept volumes lay inside their
+  // own leg's bones (at 12/3: 59 nodes of 8 volumes, up to 10.7 mm deep, vastus medialis and soleus); the plan moves
+  // them out, so that the rest state is contact-free: no free node inside a bone shape of its leg, as the engine
+  // places those shapes (leg_bone_geometry from the model agrees with leg_bone_shapes from the world)
+  EXPECT_FALSE(plan.overlaps.empty());
+  for (const auto& o : plan.overlaps) {
+    EXPECT_GT(o.nodes, 0) << o.muscle;
+    EXPECT_GT(o.deepest, 0.0) << o.muscle;
+  }
+  for (char side : {'r', 'l'}) {
+    const auto from_model = leg_bone_geometry(plan.model, poses, side);
+    const auto from_world = in_world(*world, leg_bone_shapes(*world, body, side));
+    ASSERT_EQ(from_model.size(), from_world.size()) << side;
+    for (std::size_t i = 0; i < from_model.size(); ++i) {
+      EXPECT_LT((from_model[i].a - from_world[i].a).norm(), 1e-9) << side << i;
+      EXPECT_LT((from_model[i].b - from_world[i].b).norm(), 1e-9) << side << i;
+      EXPECT_NEAR(from_model[i].radius, from_world[i].radius, 1e-12) << side << i;
+    }
+    for (std::size_t k = 0; k < legs.ids.size(); ++k) {
+      if (plan.legs.volumes[k].side != side) continue;
+      const auto& d = world->soft_body_desc(legs.ids[k]);
+      std::vector<char> skip(d.nodes.size(), 0);
+      for (const auto& a : d.anchors) skip[static_cast<std::size_t>(a.node)] = 1;
+      EXPECT_EQ(bone_overlaps(d.nodes, from_world, skip).nodes_inside, 0) << d.name;
+    }
+  }
   EXPECT_EQ(world->soft_body_count(), 20);
   EXPECT_EQ(legs.nodes, plan.mass.nodes);
   EXPECT_EQ(legs.tets, plan.mass.tets);
@@ -124,7 +153,7 @@ TEST(BodyMuscles, SoftMassComesOutOfTheBonesAndAnchorsSitOnTheirBones) {
   EXPECT_LT(soft_anchor_error_max(*world, legs), 1e-12);
   EXPECT_NEAR(soft_min_volume_ratio(*world, legs), 1.0, 1e-12);
   // confinement tethers: one per free node, k = m (2 pi f)^2; at rest they pull nothing and store nothing
-  const Tethers tethers = make_tethers(*world, body, legs, 40.0, 0.5);
+  const Tethers tethers = make_tethers(*world, body, legs, {40.0, 0.5});
   EXPECT_EQ(tethers.links.size(), legs.nodes - legs.anchors);
   const auto& l0 = tethers.links.front();
   const double m0 = world->soft_body_desc(legs.ids[static_cast<std::size_t>(l0.soft)]).node_mass[static_cast<std::size_t>(l0.node)];
@@ -134,7 +163,38 @@ TEST(BodyMuscles, SoftMassComesOutOfTheBonesAndAnchorsSitOnTheirBones) {
   apply_tethers(*world, body, legs, t, 1e-4);
   EXPECT_LT(t.stored, 1e-20);
   EXPECT_EQ(t.dissipated, 0.0);
-  EXPECT_TRUE(make_tethers(*world, body, legs, 0.0, 0.5).links.empty());
+  EXPECT_TRUE(make_tethers(*world, body, legs, {0.0, 0.5}).links.empty());
+  // surface only (fascia, skin): one tether per free surface node; the interior nodes have none
+  {
+    std::size_t surface_free = 0;
+    for (auto id : legs.ids) {
+      const auto& d = world->soft_body_desc(id);
+      std::vector<char> on(d.nodes.size(), 0);
+      for (const auto& tri : boundary_triangles(d.tets))
+        for (int n : tri) on[static_cast<std::size_t>(n)] = 1;
+      for (const auto& a : d.anchors) on[static_cast<std::size_t>(a.node)] = 0;
+      surface_free += static_cast<std::size_t>(std::count(on.begin(), on.end(), 1));
+    }
+    const Tethers ts = make_tethers(*world, body, legs, {40.0, 0.5, true, false, false});
+    EXPECT_EQ(ts.links.size(), surface_free);
+    EXPECT_LT(ts.links.size(), tethers.links.size());
+  }
+  // free along the fibre: a rest position moved along the node's fibre direction pulls nothing, one moved across
+  // it stores 1/2 k d^2
+  {
+    ASSERT_EQ(legs.node_fibre.size(), legs.ids.size());
+    Tethers tf = make_tethers(*world, body, legs, {40.0, 0.5, false, false, true});
+    auto& l = tf.links.front();
+    ASSERT_NEAR(l.fibre.norm(), 1.0, 1e-12);
+    const Vec3 across = l.fibre.unitOrthogonal();
+    const Vec3 rest = l.local;
+    l.local = rest + 0.01 * l.fibre;
+    apply_tethers(*world, body, legs, tf, 1e-4);
+    EXPECT_LT(tf.stored, 1e-20);
+    l.local = rest + 0.01 * across;
+    apply_tethers(*world, body, legs, tf, 1e-4);
+    EXPECT_NEAR(tf.stored, 0.5 * l.k * 1e-4, 1e-9 * l.k);
+  }
   // the patella-inserting quadriceps anchor on the patella, the hamstrings' origin on the pelvis
   const auto& rf = world->soft_body_desc(world->find_soft_body("rectus_femoris_r"));
   EXPECT_EQ(world->body_desc(rf.anchors.front().body).name, "AM50/pelvis");

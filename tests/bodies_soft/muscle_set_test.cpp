@@ -161,15 +161,17 @@ TEST(LegMuscles, PosedLegsGiveValidMeshes) {
   }
 }
 
-TEST(LegMuscles, SingleMaterialSoftBodiesAreExplicitlyStableAtTheBudgetStep) {
-  // The engine takes one material per soft body: with the belly material on every tetrahedron (tendon and
-  // transition carriers included), each muscle's step (0.9 x element-eigenvalue bound) must reach 1e-4 s at the
-  // default resolution, so the full body runs without sub-steps.
+TEST(LegMuscles, SingleMaterialSoftBodiesNeedAtMostFourSubStepsAtTheBudgetStep) {
+  // With the belly material on every tetrahedron (tendon and transition carriers included: the worst case, the
+  // engine takes the softer carrier materials there), each muscle's step (0.9 x element-eigenvalue bound) at the
+  // default resolution. The belly is nearly incompressible (nu = 0.499, c_p = 59.5 m/s; issue 13), so the 1e-4 s
+  // budget step needs sub-steps: measured from 3.25e-5 s (lateral gastrocnemius, its proximal transition) up, i.e.
+  // at most 4; with nu = 0.49 (issue 5) every muscle reached 1e-4 s.
   const auto set = build(12, 3);
   for (const auto& v : set.volumes) {
     const StableStep s = stable_step(v.mesh(), lib().materials.belly, lib().materials.safety);
-    EXPECT_GE(s.dt_stable, 1e-4) << v.name << " limited in " << to_string(v.tet_zone[static_cast<std::size_t>(s.element_tet)]);
-    EXPECT_EQ(s.substeps(1e-4), 1) << v.name;
+    EXPECT_GE(s.dt_stable, 3.2e-5) << v.name << " limited in " << to_string(v.tet_zone[static_cast<std::size_t>(s.element_tet)]);
+    EXPECT_LE(s.substeps(1e-4), 4) << v.name;
   }
 }
 

@@ -29,3 +29,5 @@ ped_add_test(NAME scenarios_run_muscles_1d_test SOURCES run_muscles_1d_test.cpp 
              LABELS validation TIMEOUT 120)
 ped_add_test(NAME scenarios_recorders_muscles_test SOURCES recorders_muscles_test.cpp LIBS ped::scenarios spdlog::spdlog
              nlohmann_json::nlohmann_json LABELS unit)
+ped_add_test(NAME scenarios_soft_impact_matrix_test SOURCES soft_impact_matrix_test.cpp LIBS ped::scenarios spdlog::spdlog
+             LABELS validation TIMEOUT 300)

@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include "engine/core/output.h"
 #include "tests/scenarios/chromium.h"
@@ -91,17 +93,42 @@ TEST(RunScenario, WithoutADirectoryItWritesNothingAndReturnsEverything) {
   EXPECT_GT(r.bones.sections.size(), 4u);
 }
 
-// An inverted soft element stops the run at the step it happens, whatever the output rate: the SUV at 50 km/h
-// with the library's 12/3 muscle mesh inverts the struck leg's lateral gastrocnemius at about 15 ms (a known
-// defect of the soft volumes, issue 13); the runs at 10 kHz and at 1 kHz output stop at the same time.
+// An inverted soft element stops the run at the step it happens, whatever the output rate, naming the muscle and
+// the time. The shipped soft volumes hold at impact (issue 13), so the test softens the belly 25-fold and makes it
+// compressible (a copy of the data with shear_modulus_kPa 0.3 and poisson_ratio 0.45): the SUV at 50 km/h then
+// inverts the struck leg's vastus lateralis at 9.7 ms (measured); the runs at 10 kHz and at 1 kHz output stop at
+// the same time.
 TEST(RunScenario, AnInvertedElementStopsTheRunAtItsStepWhateverTheOutputRate) {
+  const ped::test::TempDir tmp;
+  const std::filesystem::path data = tmp / "data";
+  std::filesystem::copy(PED_DATA_DIR, data, std::filesystem::copy_options::recursive);
+  const std::filesystem::path mat = data / "bodies" / "am50" / "muscles" / "materials.yaml";
+  std::string text;
+  {
+    std::ifstream in(mat);
+    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"shear_modulus_kPa: 7.5", "shear_modulus_kPa: 0.3"},
+                                 {"poisson_ratio: 0.499\n", "poisson_ratio: 0.45\n"}}) {
+    const auto at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+  }
+  std::ofstream(mat) << text;
+  RunOptions opt;
+  opt.data_dir = data.string();
   std::vector<std::string> reasons;
   for (const char* rate : {"output.sample_rate_hz=10000", "output.sample_rate_hz=1000"}) {
     const RunResult r = run_scenario(
-        test::scenario("tb024/suv-50kmh.yaml", {"body.soft_muscles=true", "simulation.duration_s=0.04", rate}), nullptr);
+        test::scenario("tb024/suv-50kmh.yaml", {"body.soft_muscles=true", "simulation.duration_s=0.04", rate}), nullptr,
+        opt);
     EXPECT_FALSE(r.ok()) << rate;
     EXPECT_EQ(r.status, "error termination");
-    EXPECT_THAT(r.reason, HasSubstr("inverted at t = ")) << r.reason;
+    EXPECT_THAT(r.reason, HasSubstr("a tetrahedron of the soft muscle '")) << r.reason;
+    EXPECT_THAT(r.reason, HasSubstr("' inverted at t = ")) << r.reason;
+    ASSERT_TRUE(r.soft.has_value());
+    EXPECT_LE(*r.soft->min_volume_ratio, 0.0);  // the summary's J_min is the inverted element's, with its muscle
+    EXPECT_THAT(r.reason, HasSubstr(r.soft->min_volume_ratio_muscle));
     reasons.push_back(r.reason);
   }
   ASSERT_EQ(reasons.size(), 2u);

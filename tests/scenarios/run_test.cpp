@@ -73,6 +73,12 @@ TEST(StandingRunSoft, FullBodyWithSoftLegMusclesStandsOneSecond) {
   EXPECT_NEAR(s["body_mass_kg"].get<double>(), 77.0, 0.77);
   EXPECT_GT(s["soft_mass_kg"].get<double>(), 5.0);
   EXPECT_GT(s["soft_min_volume_ratio"].get<double>(), 0.5);
+  // where and when the smallest J was reached: a muscle of the body, within the run
+  EXPECT_TRUE(s["soft_min_volume_ratio_muscle"].get<std::string>().ends_with("_r") ||
+              s["soft_min_volume_ratio_muscle"].get<std::string>().ends_with("_l"))
+      << s["soft_min_volume_ratio_muscle"];
+  EXPECT_GE(s["soft_min_volume_ratio_t_s"].get<double>(), 0.0);
+  EXPECT_LE(s["soft_min_volume_ratio_t_s"].get<double>(), 1.0 + 1e-9);
   EXPECT_LT(s["soft_anchor_error_max_m"].get<double>(), 0.5e-3);
   const auto ts = ped::csv::read((r.dir / "timeseries.csv").string());
   double drift = 0.0;

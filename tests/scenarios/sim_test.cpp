@@ -5,6 +5,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "bodies/soft/bone_contact.h"
 #include "engine/core/error.h"
 #include "tests/scenarios/sim_fixture.h"
 
@@ -48,9 +49,10 @@ TEST(BuildSim, NoVehicleMeansNoVehicleElement) {
   EXPECT_EQ(s->sample_every(), 10);  // 1 kHz output at dt = 1e-4 s
 }
 
-TEST(BuildSim, SoftLegsAddTheTethersAndRaiseTheSubSteps) {
+TEST(BuildSim, SoftLegsAddTheTethersBoneContactAndTendonsAndRaiseTheSubSteps) {
   auto s = test::sim("paper-fcr-20kmh.yaml", {});
-  EXPECT_EQ(names(*s), (std::vector<std::string>{"passive_joints", "ligaments", "tethers", "vehicle"}));
+  EXPECT_EQ(names(*s), (std::vector<std::string>{"passive_joints", "ligaments", "tethers", "bone_contact", "tendons",
+                                                  "vehicle"}));
   ASSERT_TRUE(s->soft_plan.has_value());
   EXPECT_EQ(s->soft.ids.size(), 20u);
   EXPECT_GE(s->settings.substeps, s->soft_plan->substeps(s->settings.dt));
@@ -58,6 +60,12 @@ TEST(BuildSim, SoftLegsAddTheTethersAndRaiseTheSubSteps) {
   const auto* tethers = dynamic_cast<const ped::bodies::soft::TetherLoads*>(s->elements[2].get());
   ASSERT_NE(tethers, nullptr);
   EXPECT_GT(tethers->tethers().links.size(), 100u);
+  ASSERT_NE(s->bone_contact, nullptr);  // every soft body against its own leg's bones
+  EXPECT_EQ(s->bone_contact->contacts().bodies.size(), 20u);
+  const auto* tendons = dynamic_cast<const ped::bodies::soft::TendonStrandLoads*>(s->elements[4].get());
+  ASSERT_NE(tendons, nullptr);
+  EXPECT_GT(tendons->strands().size(), 100u);
+  EXPECT_LE(tendons->stability().rho, 2.0);
   EXPECT_GT(s->vehicle->soft_surface_nodes, 100u);
   EXPECT_GT(s->vehicle->bone_radius_pieces, 0);
   EXPECT_NEAR(s->body_mass_kg(), 77.0, 0.77);

@@ -2,11 +2,15 @@
 # Lame parameters mu = E / (2 (1 + nu)), lambda = E nu / ((1 + nu) (1 - 2 nu)).
 # Tags as in anatomy-am50.md: [F] read from a public file, [S] secondary source, UNCONFIRMED = estimate.
 #
-# Poisson's ratio. Muscle is nearly incompressible (nu -> 0.5); the open VIVA+ HBM uses PR = 0.49 for its leg
-# muscle Ogden card [F] (anatomy-am50.md §3). Bullet's explicit deformable solver was measured stable with
-# nu = 0.49 at dt = 1e-4 s and unstable with nu = 0.499 (dependencies.md §4.1: the p-wave speed grows as
-# 1 / sqrt(1 - 2 nu), c_p(0.499) = 3.2 c_p(0.49)), so 0.49 is used: the bulk modulus K = 16.7 mu is still
-# far above the shear modulus, volume changes stay of order 1 % under the loads of the paper's cases.
+# Poisson's ratio. Muscle is nearly incompressible (nu -> 0.5; bulk modulus of soft tissue about 2 GPa against a
+# shear modulus of kPa); the open VIVA+ HBM uses PR = 0.49 for its leg muscle Ogden card [F] (anatomy-am50.md §3).
+# The belly uses nu = 0.499: K = lambda + 2/3 mu = 3.75 MPa = 500 mu (nu = 0.49 gave 0.37 MPa = 50 mu, of the order
+# of the bumper's contact pressure on the calf, and elements of the far leg's tibialis anterior and the struck
+# leg's gastrocnemius inverted under it at 50-60 km/h; issue 13, measured in docs/soft-muscles.md "At impact").
+# The p-wave speed grows as 1 / sqrt(1 - 2 nu) (19 m/s at 0.49, 59.5 m/s at 0.499): the stable sub-step is chosen
+# automatically (bodies/soft/stability.h); at the library's 12/3 mesh it is 6.2e-5 s in the TB024 posture, i.e. the
+# 2 sub-steps per 1e-4 s the bone springs need anyway, at the impact mesh 8/2 1.0e-4 s. nu = 0.4995 (K = 1000 mu)
+# needs 3 sub-steps at 12/3 and did not hold more TB024 cases there (measured).
 
 tissues:
   # Passive muscle tissue (belly). Thigh muscles in vivo, Neo-Hookean C10 = 1.75-3.75 kPa (Affagard et al.,
@@ -17,7 +21,7 @@ tissues:
   # Density 1060 kg/m^3 (kraken::pcsa default citing Biewener 2003) [S] (anatomy-am50.md §2.4).
   belly:
     shear_modulus_kPa: 7.5
-    poisson_ratio: 0.49
+    poisson_ratio: 0.499
     density_kg_per_m3: 1060
   # Transition zone (muscle-tendon junction, "similar to an aponeurosis", paper Fig. 3). No aponeurosis modulus
   # in the references: UNCONFIRMED estimate of one tenth of the free-tendon modulus (aponeuroses are more
@@ -58,6 +62,19 @@ soft_body:
 tether:
   frequency_hz: 40
   damping_ratio: 0.5
+
+# Node-bone contact inside the leg (bodies/soft/bone_contact.h): every free node of a volume meets the bones of its
+# own leg (femur and tibia pieces as capsules of the periosteal radius of data/injury/bone.yaml, the patella sphere
+# of body.yaml) through a frictionless penalty k = m (2 pi f)^2, c = 2 zeta m (2 pi f) with the node's mass m.
+# Explicit: rho = (2 pi f dt)^2 + 4 zeta (2 pi f dt) = 1.36 at dt = 1e-4 s (<= 2 required). Engineering choice
+# (UNCONFIRMED): 500 Hz with critical damping kept the plate test's volume pressed at 1-3 m/s onto its bone
+# uninverted with 0.9-2.1 mm penetration (bodies_soft_bone_contact_plate_test); 700 Hz at zeta 0.5 inverted it.
+# Nodes that lie inside their own bones in the posture of t = 0 (the volumes are swept along lines of action)
+# are moved out to the bone surface plus carve_margin_mm before the run, so the rest state is contact-free.
+bone_contact:
+  frequency_hz: 500
+  damping_ratio: 1.0
+  carve_margin_mm: 1
 
 # Vehicle contact with the soft legs (scenarios/run.cpp, docs/vehicles.md "Soft bodies"): the vehicle touches the
 # muscle volumes node by node, and under them the femur and tibia pieces as capsules of the bone's periosteal radius
