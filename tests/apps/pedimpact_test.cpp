@@ -136,6 +136,26 @@ TEST(Pedimpact, InjuryMissingFileIsOneLineAndExitCode2) {
   EXPECT_TRUE(is_empty_dir(workdir(tmp)));
 }
 
+// `run --data DIR`: another data directory; one that does not exist is bad input (exit code 2, nothing written), and
+// a copy of the shipped data gives the run its bodies, vehicles and injury data.
+TEST(Pedimpact, RunDataDirectoryMustExistAndIsUsed) {
+  const ped::test::TempDir tmp;
+  const std::string out = tmp / "out", missing = tmp / "no-data";
+  const std::string scn = kSource + "/scenarios/tb024/fcr-40kmh.yaml";
+  Result r = pedimpact(tmp, workdir(tmp), {"run", scn, "--data", missing, "-o", out});
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("--data"));
+  EXPECT_THAT(r.err, HasSubstr(missing));
+  EXPECT_FALSE(fs::exists(out));
+  const std::string data = tmp / "data";
+  fs::copy(kSource + "/data", data, fs::copy_options::recursive);
+  r = pedimpact(tmp, workdir(tmp),
+                {"run", scn, "--data", data, "-o", out, "--no-report", "--set", "body.soft_muscles=false", "--set",
+                 "simulation.backend=ode", "--set", "simulation.duration_s=0.01"});
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(fs::path(out) / "summary.json"));
+}
+
 TEST(Pedimpact, InjuryUnknownColumnNamesItAndTheColumns) {
   const ped::test::TempDir tmp;
   const std::string in = kSource + "/data/samples/head_impact_sample.csv", out = tmp / "out";

@@ -17,6 +17,7 @@
 #include "bodies/load.h"
 #include "bodies/posture.h"
 #include "engine/core/error.h"
+#include "tests/bodies_soft/soft_fixture.h"
 
 using namespace ped::bodies;
 using namespace ped::bodies::soft;
@@ -24,19 +25,9 @@ using ::testing::HasSubstr;
 
 namespace {
 
-const MuscleLibrary& lib() {
-  static const MuscleLibrary l = load_muscle_library();
-  return l;
-}
-const BodyModel& am50() {
-  static const BodyModel m = load_body_model(PED_DATA_DIR "/bodies/am50");
-  return m;
-}
-std::vector<ped::bodies::Pose> reference_segment_poses(const BodyModel& m) {
-  std::vector<ped::bodies::Pose> p;
-  for (const auto& g : m.segments) p.push_back(g.reference);
-  return p;
-}
+const MuscleLibrary& lib() { return ped::test::muscle_library(); }
+const BodyModel& am50() { return ped::test::am50_model(); }
+using ped::test::reference_segment_poses;
 
 }  // namespace
 

@@ -24,6 +24,8 @@
 
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+
 #include <cmath>
 #include <iostream>
 
@@ -282,21 +284,26 @@ TEST(TendonLoadPath, WithTheShippedBellyTheOriginStillGetsThePull) {
   EXPECT_LT(r.speed, 1e-3);
   EXPECT_NEAR((r.origin_load - F * dir).norm(), 0.0, 0.01 * F);
   // measured: the strands carry 104 % of F, the carriers are in compression (-4 %): the belly, stretched by about
-  // 17 % and necking (nu = 0.49), squeezes the stiffer transition sections, which lengthen by Poisson's effect
+  // 17 % and necking, squeezes the stiffer transition sections, which lengthen by Poisson's effect
   EXPECT_NEAR(r.strand_tension, F, 0.1 * F);
   EXPECT_GT(r.min_volume_ratio, 0.5);
 }
 
-TEST(TendonLoadPath, ShippedGastrocnemiusMedialisAt8x2CarriesThePull) {
-  MeshSettings mesh = lib().mesh;
-  mesh.elements_per_length = 8;
-  mesh.cross_section_cells = 2;
-  const LegMuscles legs = build_leg_muscles(lib(), lib().standin, reference_poses(lib().standin), mesh, "r");
-  const MuscleVolume* gm = nullptr;
+/// The shipped library's medial gastrocnemius at the 8/2 impact mesh, upright.
+const MuscleVolume& gastrocnemius_medialis_8x2() {
+  static const LegMuscles legs = [] {
+    MeshSettings mesh = lib().mesh;
+    mesh.elements_per_length = 8;
+    mesh.cross_section_cells = 2;
+    return build_leg_muscles(lib(), lib().standin, reference_poses(lib().standin), mesh, "r");
+  }();
   for (const auto& v : legs.volumes)
-    if (v.name == "gastrocnemius_medialis_r") gm = &v;
-  ASSERT_NE(gm, nullptr);
-  const MuscleVolume& v = *gm;
+    if (v.name == "gastrocnemius_medialis_r") return v;
+  throw std::logic_error("no gastrocnemius_medialis_r in the library");
+}
+
+TEST(TendonLoadPath, ShippedGastrocnemiusMedialisAt8x2CarriesThePull) {
+  const MuscleVolume& v = gastrocnemius_medialis_8x2();
   const TendonLaw law = make_tendon_law(lib(), v);
   const auto strands = make_tendon_strands(v, 0);
   ASSERT_FALSE(strands.front().proximal.empty());
@@ -325,15 +332,7 @@ TEST(TendonLoadPath, ShippedGastrocnemiusMedialisAt8x2CarriesThePull) {
 // tendon_strands.h) it settled and then oscillated up (kinetic energy x20 per 25 ms) until apply() ended it with
 // its NumericalError at 0.27 s; with it, it settles to 3e-7 m/s.
 TEST(TendonLoadPath, LinearPartCarriesThePullOverManySubsteps) {
-  MeshSettings mesh = lib().mesh;
-  mesh.elements_per_length = 8;
-  mesh.cross_section_cells = 2;
-  const LegMuscles legs = build_leg_muscles(lib(), lib().standin, reference_poses(lib().standin), mesh, "r");
-  const MuscleVolume* gm = nullptr;
-  for (const auto& v : legs.volumes)
-    if (v.name == "gastrocnemius_medialis_r") gm = &v;
-  ASSERT_NE(gm, nullptr);
-  const MuscleVolume& v = *gm;
+  const MuscleVolume& v = gastrocnemius_medialis_8x2();
   const TendonLaw law = make_tendon_law(lib(), v);
   const auto strands = make_tendon_strands(v, 0);
   Vec3 a = Vec3::Zero(), b = Vec3::Zero();
