@@ -10,12 +10,14 @@ body:
   # matrix; the vehicle touches their surface nodes), the rigid body on ode. --set body.soft_muscles=false runs the
   # rigid body on bullet (about 1 s per run).
   # Muscle mesh for the impact: 8 elements per length, 2 x 2 cross-section cells (1620 nodes, 3840 tetrahedra;
-  # about 20 s per run). Mesh study of this case (measured, FCR 20 km/h, 1 kHz output):
+  # about 15 s per run). Mesh study of this case (measured, FCR 20 km/h, 1 kHz output, dt 9e-5 s, which the 16/4
+  # mesh's tendon strands need; docs/soft-muscles.md "At impact"):
   #   mesh   nodes  HIC15  head impact  tibia My peak  femur My peak  wall
-  #   8/2     1620  258.5   215.2 ms     258 N m        219 N m        20 s
-  #   12/3    4160  270.9   216.3 ms     254 N m        221 N m        51 s   (the muscle library's default)
-  #   16/4    8500  272.5   218.4 ms     250 N m        218 N m       151 s
-  # 8/2 is within 5.1 % (HIC15), 1.5 % (head impact time) and 3.2 % (bone moments) of 16/4; set 12/3 or finer
+  #   8/2     1620  255.2   214.9 ms     257 N m        212 N m        18 s
+  #   12/3    4160  255.4   217.5 ms     246 N m        214 N m        53 s   (the muscle library's default)
+  #   16/4    8500  258.6   219.3 ms     241 N m        213 N m       173 s
+  # 8/2 is within 1.3 % (HIC15), 2.0 % (head impact time) and 0.2 % (femur moment) of 16/4, but 6.6 % above it in
+  # the tibia moment (12/3: within 2.3 %); set 12/3 or finer for bone moments
   # with --set body.muscle_mesh.elements_per_length=12 --set body.muscle_mesh.cross_section_cells=3.
   muscle_mesh:
     elements_per_length: 8

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The soft-muscle impact matrix (issue 13): the 12 Euro NCAP TB024 cases (FCR, MPV, RDS, SUV at 30, 40 and
 # 50 km/h) and the family car at 60 km/h, each with the soft leg-muscle volumes on bullet. Prints, per case, the
-# termination, the smallest volume ratio J (when and where), the energy balance error and the wall time, and
-# checks the issue's targets: normal termination, J_min > 0.1, energy error <= 5 %.
+# termination, the smallest volume ratio J (when and where), the energy balance error, the deepest node-bone
+# penetration, the nodes that passed a bone and the wall time, and checks the issue's targets: normal termination,
+# J_min > 0.1, energy error <= 5 %, no node through a bone.
 #
 #   bash bench/scenarios/soft_impact_matrix.sh [BUILD_DIR] [-m EPL/CELLS] [-j JOBS] [-o OUT_DIR] [-- extra pedimpact args]
 #   e.g. bash bench/scenarios/soft_impact_matrix.sh /work/build -m 12/3 -j 2  (default -m 8/2: the impact mesh of
@@ -60,7 +61,8 @@ import json, sys
 out, mesh, wall = sys.argv[1], sys.argv[2], sys.argv[3]
 names = [c.split(':')[0] for c in sys.argv[4:]]
 print(f"soft-muscle impact matrix, mesh {mesh} (elements per length / cross-section cells), results in {out}")
-print(f"{'case':<11} {'termination':<18} {'J_min':>7} {'at [ms]':>8} {'muscle':<26} {'energy':>7} {'wall [s]':>8}  target")
+print(f"{'case':<11} {'termination':<18} {'J_min':>7} {'at [ms]':>8} {'muscle':<26} {'energy':>7} {'pen [mm]':>8} "
+      f"{'passed':>6} {'wall [s]':>8}  target")
 bad = 0
 for n in names:
     try:
@@ -70,13 +72,18 @@ for n in names:
     j = s.get('soft_min_volume_ratio')
     jt = s.get('soft_min_volume_ratio_t_s')
     e = s.get('energy_error_max')
-    ok = s['status'] == 'normal termination' and j is not None and j > 0.1 and e is not None and e <= 0.05
+    pen = s.get('soft_bone_penetration_max_m')
+    passed = s.get('soft_nodes_passed_bone', 0)
+    ok = (s['status'] == 'normal termination' and j is not None and j > 0.1 and e is not None and e <= 0.05
+          and passed == 0)
     bad += 0 if ok else 1
     print(f"{n:<11} {s['status']:<18} {j if j is not None else float('nan'):7.3f} "
           f"{1e3 * jt if jt is not None else float('nan'):8.1f} {s.get('soft_min_volume_ratio_muscle', ''):<26} "
-          f"{100 * e if e is not None else float('nan'):6.2f}% {s.get('wall_time_s', float('nan')):8.1f}  "
+          f"{100 * e if e is not None else float('nan'):6.2f}% {1e3 * pen if pen is not None else float('nan'):8.1f} "
+          f"{passed:6d} {s.get('wall_time_s', float('nan')):8.1f}  "
           f"{'ok' if ok else 'MISSED'}")
-print(f"target: normal termination, J_min > 0.1, energy error <= 5 %: {len(names) - bad} of {len(names)} cases meet it; "
+print(f"target: normal termination, J_min > 0.1, energy error <= 5 %, no node through a bone: {len(names) - bad} of "
+      f"{len(names)} cases meet it; "
       f"matrix wall time {wall} s")
 sys.exit(1 if bad else 0)
 EOF

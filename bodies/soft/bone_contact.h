@@ -104,9 +104,9 @@ AxisPoint closest_on_axis(const Vec3& x, const BoneGeometry& s);
 
 struct BoneContactSettings {
   /// f [Hz]: penalty frequency of a node on the bone, k = m (2 pi f)^2 with m the node's lumped mass. > 0.
-  double frequency_hz = 500.0;
+  double frequency_hz = 700.0;
   /// zeta [-]: damping ratio, c_d = 2 zeta m (2 pi f). >= 0.
-  double damping_ratio = 1.0;
+  double damping_ratio = 0.7;
   /// Passing criterion: a node counts as having passed a bone when its distance to the bone's axis falls below
   /// pass_fraction * r [-], in (0, 1).
   double pass_fraction = 0.5;

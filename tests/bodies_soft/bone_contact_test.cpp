@@ -178,6 +178,8 @@ TEST(BoneContactLoads, EnergyIsStoredPlusDissipatedAndABounceKeepsTheTotal) {
     for (auto& v : st.soft_bodies[0].velocities) v = Vec3(0, 0, -0.5);
     w->set_state(st);
     BoneContactSettings s;
+    s.frequency_hz = 500.0;  // the measurements quoted in bone_contact.h (at the shipped 700 Hz the undamped bounce
+                             // keeps its energy to 2.2 %: the held elastic load's O(omega dt) error)
     s.damping_ratio = zeta;
     BoneContactLoads el(make_bone_contacts(*w, {sb}, {{BoneShape{-1, b, Vec3::Zero(), Vec3::Zero(), 0.012, "s"}}}, s));
     const double e0 = w->soft_kinetic_energy(sb) + w->soft_elastic_energy(sb);
@@ -251,7 +253,12 @@ TEST(BoneOverlaps, ReportAndCarveHandMadePoints) {
 }
 
 TEST(BoneContactSettings, StabilityMeasureAndMessagesNameTheParameter) {
-  BoneContactSettings s;  // the recommended 500 Hz, zeta 1
+  BoneContactSettings s;  // the defaults (the shipped materials.yaml values): 700 Hz, zeta 0.7
+  EXPECT_EQ(s.frequency_hz, 700.0);
+  EXPECT_EQ(s.damping_ratio, 0.7);
+  EXPECT_NEAR(bone_contact_rho(s, 1e-4), 1.425, 1e-3);
+  s.frequency_hz = 500.0;
+  s.damping_ratio = 1.0;
   const double wdt = 2 * std::numbers::pi * 500 * 1e-4;
   EXPECT_NEAR(bone_contact_rho(s, 1e-4), wdt * wdt + 4 * wdt, 1e-15);
   EXPECT_NEAR(bone_contact_rho(s, 1e-4), 1.355, 1e-3);

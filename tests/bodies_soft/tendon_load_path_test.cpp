@@ -263,12 +263,13 @@ TEST(TendonLoadPath, StrandsCarryThePullToTheOriginBoneByTheSeeLaw) {
   // (a) what arrives at the origin bone is the pull
   EXPECT_NEAR((r.origin_load - F * dir).norm(), 0.0, 0.01 * F);
   EXPECT_NEAR((r.insertion_load + F * dir).norm(), 0.0, 0.01 * F);
-  // (b) the strands carry it by the SEE law, the carriers in parallel the rest
-  EXPECT_NEAR(r.strand_tension, F, 0.02 * F);
+  // (b) the strands carry most of it by the SEE law, the carriers in parallel the rest: measured 95.0 % / 5.0 % with the
+  // carriers capped for the world's 5e-5 s sub-step (materials.yaml soft_body.dt_s; 98.6 % with the 1e-4 s cap)
+  EXPECT_NEAR(r.strand_tension, F, 0.06 * F);
   EXPECT_LT(r.strand_tension, F);
   const double l0 = law.see.parameters().l_see0;
   const double eps_F = see_inverse(law.see, F) / l0 - 1.0, eps_T = see_inverse(law.see, r.strand_tension) / l0 - 1.0;
-  EXPECT_NEAR(r.strain, eps_F, 0.02 * eps_F);
+  EXPECT_NEAR(r.strain, eps_F, 0.04 * eps_F);  // measured -2.0 %: the carriers' share
   EXPECT_NEAR(r.strain, eps_T, 0.002 * eps_T);
   EXPECT_LT(r.strain_max - r.strain_min, 0.05 * r.strain);  // the strands stretch nearly alike
   EXPECT_GT(r.min_volume_ratio, 0.5);
@@ -283,9 +284,10 @@ TEST(TendonLoadPath, WithTheShippedBellyTheOriginStillGetsThePull) {
   report("shipped_belly", r, dir, law.see);
   EXPECT_LT(r.speed, 1e-3);
   EXPECT_NEAR((r.origin_load - F * dir).norm(), 0.0, 0.01 * F);
-  // measured: the strands carry 104 % of F, the carriers are in compression (-4 %): the belly, stretched by about
-  // 17 % and necking, squeezes the stiffer transition sections, which lengthen by Poisson's effect
-  EXPECT_NEAR(r.strand_tension, F, 0.1 * F);
+  // measured: the strands carry 79 % of F, the carriers 21 %: at 5 N the SEE is deep in its toe, where its
+  // stiffness goes to zero, and the carriers (capped for 5e-5 s sub-steps) are comparatively stiff
+  EXPECT_GT(r.strand_tension, 0.7 * F);
+  EXPECT_LT(r.strand_tension, F);
   EXPECT_GT(r.min_volume_ratio, 0.5);
 }
 
@@ -320,10 +322,10 @@ TEST(TendonLoadPath, ShippedGastrocnemiusMedialisAt8x2CarriesThePull) {
   report("gastrocnemius_medialis_r_8x2", r, dir, law.see);
   EXPECT_LT(r.speed, 1e-5);  // 4 sub-steps: without the held-load correction it oscillated up within 2 s
   EXPECT_NEAR((r.origin_load - F * dir).norm(), 0.0, 0.01 * F);
-  EXPECT_NEAR(r.strand_tension, F, 0.02 * F);
+  EXPECT_NEAR(r.strand_tension, F, 0.06 * F);  // measured 95.4 % (carriers capped for the 5e-5 s sub-step)
   const double l0 = law.see.parameters().l_see0;
   const double eps_F = see_inverse(law.see, F) / l0 - 1.0;
-  EXPECT_NEAR(r.strain, eps_F, 0.02 * eps_F);  // area-weighted (the strands of the bent muscle differ by 14 %)
+  EXPECT_NEAR(r.strain, eps_F, 0.04 * eps_F);  // area-weighted (the strands of the bent muscle differ by 14 %); -2.2 %
   EXPECT_GT(r.min_volume_ratio, 0.5);
 }
 
@@ -348,10 +350,10 @@ TEST(TendonLoadPath, LinearPartCarriesThePullOverManySubsteps) {
   EXPECT_GT(r.substeps, 4);
   EXPECT_LT(r.speed, 1e-4);
   EXPECT_NEAR((r.origin_load - F * dir).norm(), 0.0, 0.01 * F);
-  EXPECT_NEAR(r.strand_tension, F, 0.01 * F);
+  EXPECT_NEAR(r.strand_tension, F, 0.05 * F);  // measured 96.9 % (carriers capped for the 5e-5 s sub-step)
   const double l0 = law.see.parameters().l_see0;
   const double eps_F = see_inverse(law.see, F) / l0 - 1.0;
   EXPECT_GT(r.strain, law.see.parameters().du_see_nll);  // in the linear part
-  EXPECT_NEAR(r.strain, eps_F, 0.01 * eps_F);
+  EXPECT_NEAR(r.strain, eps_F, 0.03 * eps_F);  // measured -1.4 %
   EXPECT_GT(r.min_volume_ratio, 0.5);
 }

@@ -9,7 +9,7 @@
 # leg's gastrocnemius inverted under it at 50-60 km/h; issue 13, measured in docs/soft-muscles.md "At impact").
 # The p-wave speed grows as 1 / sqrt(1 - 2 nu) (19 m/s at 0.49, 59.5 m/s at 0.499): the stable sub-step is chosen
 # automatically (bodies/soft/stability.h); at the library's 12/3 mesh it is 6.2e-5 s in the TB024 posture, i.e. the
-# 2 sub-steps per 1e-4 s the bone springs need anyway, at the impact mesh 8/2 1.0e-4 s. nu = 0.4995 (K = 1000 mu)
+# 2 sub-steps per 1e-4 s the bone springs need anyway, at the impact mesh 8/2 7.0e-5 s (with the carriers capped for 5e-5 s, soft_body below). nu = 0.4995 (K = 1000 mu)
 # needs 3 sub-steps at 12/3 and did not hold more TB024 cases there (measured).
 
 tissues:
@@ -44,8 +44,13 @@ tissues:
 # allows. The carriers of the stiff zones are therefore softened so that their own elements are stable at dt_s
 # (bodies/soft/stability.h capped_for_step: E scaled, nu and rho kept); the tendon's axial stiffness is carried
 # by the 1D fibre strands that run through the tendon zones to the bone anchors (active-muscle issue).
+# dt_s is the sub-step the world runs (dt = 1e-4 s in 2 sub-steps, which the bone springs need anyway): capping the
+# carriers for 5e-5 s instead of the 1e-4 s step makes them 4 times stiffer at no extra cost. Measured (issue 13,
+# 12/3 mesh): the TB024 matrix held J_min > 0.1 in 10 of 13 cases against 6 of 13 with the cap at 1e-4 s (the
+# struck leg's lateral gastrocnemius and the far leg's tibialis anterior tendon carriers were crushed at the
+# ankle); a cap at 3.3e-5 s (3 sub-steps) held the remaining 3 but with energy errors of 4.5-6.5 %.
 soft_body:
-  dt_s: 1.0e-4
+  dt_s: 5.0e-5
   safety_factor: 0.9       # LS-DYNA default time-step scale factor TSSFAC (LS-DYNA Theory Manual)
   cap_stiff_tissues: true
 
@@ -66,14 +71,16 @@ tether:
 # Node-bone contact inside the leg (bodies/soft/bone_contact.h): every free node of a volume meets the bones of its
 # own leg (femur and tibia pieces as capsules of the periosteal radius of data/injury/bone.yaml, the patella sphere
 # of body.yaml) through a frictionless penalty k = m (2 pi f)^2, c = 2 zeta m (2 pi f) with the node's mass m.
-# Explicit: rho = (2 pi f dt)^2 + 4 zeta (2 pi f dt) = 1.36 at dt = 1e-4 s (<= 2 required). Engineering choice
-# (UNCONFIRMED): 500 Hz with critical damping kept the plate test's volume pressed at 1-3 m/s onto its bone
-# uninverted with 0.9-2.1 mm penetration (bodies_soft_bone_contact_plate_test); 700 Hz at zeta 0.5 inverted it.
+# Explicit: rho = (2 pi f dt)^2 + 4 zeta (2 pi f dt) = 1.42 at dt = 1e-4 s (<= 2 required). Engineering choice
+# (UNCONFIRMED), measured: 500 Hz with critical damping kept the plate test's volume pressed at 1-3 m/s onto its
+# bone uninverted (bodies_soft_bone_contact_plate_test) but let the roadster's bumper push one node of the struck
+# leg 7.6 mm into the tibia (past half its radius) at 40 and 50 km/h (8/2 mesh); 700 Hz at zeta 0.7 holds it to
+# 5.2 / 4.7 mm there; 700 Hz at zeta 0.5 and 1000 Hz at zeta 0.5 inverted the plate test's volume at 3 m/s.
 # Nodes that lie inside their own bones in the posture of t = 0 (the volumes are swept along lines of action)
 # are moved out to the bone surface plus carve_margin_mm before the run, so the rest state is contact-free.
 bone_contact:
-  frequency_hz: 500
-  damping_ratio: 1.0
+  frequency_hz: 700
+  damping_ratio: 0.7
   carve_margin_mm: 1
 
 # Vehicle contact with the soft legs (scenarios/run.cpp, docs/vehicles.md "Soft bodies"): the vehicle touches the
