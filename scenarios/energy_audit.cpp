@@ -4,7 +4,8 @@
 //   residual = E(t) - E(0) - sum_i W_i - W_constraints + D_springs + D_contacts
 // E = KE + PE + the engine's elastic energy (bone springs, soft-body strain); W_i is the work of force element i's
 // loads on the bodies (engine/api/force_element.h): the vehicle's zone contact, the passive joint laws, the
-// patellar ligaments, the tethers (for them -(stored + dissipated): internal to the pedestrian), the 1D muscles. W_constraints is the work of the joints'
+// patellar ligaments, the soft muscles' tethers, node-bone contact and tendon strands (for them -(stored + dissipated):
+// internal to the pedestrian), the 1D muscles. W_constraints is the work of the joints'
 // constraint reactions (hard limits), D_springs the bone springs' damping, D_contacts minus the work of the
 // engine's own contact impulses. Each element's stored and dissipated energy are reported beside its work (they
 // are inside it, not added again). The residual holds what is not reported (soft anchors, soft-rigid contacts)
@@ -86,7 +87,8 @@ class EnergyAudit final : public Recorder {
         "max over time of |E - E0 - sum of the force elements' work - W_constraints + D_springs + D_contacts| / max over "
         "time of (kinetic energy, any element's work, 1 J); E = kinetic + potential + the engine's elastic energy (bone "
         "springs, soft bodies); the elements are the vehicle contact, the passive joint laws, the patellar "
-        "ligaments, the soft muscles' tethers and the 1D muscles (energy_<element>_work_J); W_constraints is the work of the joints' reported constraint reactions (hard "
+        "ligaments, the soft muscles' tethers, node-bone contact and tendon strands, and the 1D muscles "
+        "(energy_<element>_work_J); W_constraints is the work of the joints' reported constraint reactions (hard "
         "limits), D_contacts minus the work of the engine's rigid contact impulses (normal and friction); the residual "
         "holds what is not reported (soft-body anchors, soft-rigid contacts) and the O(h) error of loads held over a "
         "step";
