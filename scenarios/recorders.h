@@ -18,7 +18,8 @@
 
 namespace ped::scenarios {
 
-/// Landmark positions (trajectories.csv); traces "<landmark>_x", "<landmark>_z" of the report's landmarks.
+/// Landmark positions (trajectories.csv); traces "<landmark>_x", "<landmark>_z" of the report's landmarks (HC, C7,
+/// T12, AC_R, AC_L, KR, KL, AR, AL).
 std::unique_ptr<Recorder> landmark_recorder(const Sim& sim);
 /// Joint coordinates and included knee/hip angles (joints.csv); traces by coordinate name; the struck knee's
 /// bending and shear maxima.
@@ -26,6 +27,8 @@ std::unique_ptr<Recorder> joint_recorder(const Sim& sim);
 /// Head COG acceleration, the finite difference of the head's COM velocity over every step, and whether the
 /// head touches the vehicle in each step; HIC15/HIC36, 3 ms clip, peak, risk, and the HIC15 spike warning.
 std::unique_ptr<Recorder> head_recorder(const Sim& sim);
+/// The struck side's patella: its largest displacement on the femur and the patellar ligament's largest strain.
+std::unique_ptr<Recorder> patella_recorder(const Sim& sim);
 /// Whole-body centre of mass: rigid segments and soft-body nodes.
 std::unique_ptr<Recorder> com_recorder(const Sim& sim);
 /// That centre of mass now [m]: the segments' mass-weighted COM and every soft-body node with its mass.

@@ -18,7 +18,7 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 /// Landmarks whose x-z traces (vehicle frame; y-z without a vehicle) the report draws.
-constexpr const char* kTracedLandmarks[] = {"HC", "T12", "AC_R", "AC_L", "KR", "KL", "AR", "AL"};
+constexpr const char* kTracedLandmarks[] = {"HC", "C7", "T12", "AC_R", "AC_L", "KR", "KL", "AR", "AL"};
 
 class Landmarks final : public Recorder {
  public:
@@ -123,6 +123,47 @@ class Joints final : public Recorder {
   std::vector<std::vector<double>> traces_;  ///< per coordinate, as written [deg | m]
 };
 
+/// The struck side's patella (BoneFacts::patella_displacement_max_m, patellar_ligament_strain_max), every step.
+class Patella final : public Recorder {
+ public:
+  explicit Patella(const Sim& sim) {
+    const auto& m = sim.body.model;
+    patella_ = m.segment_index(fmt::format("patella_{}", sim.side));
+    for (const auto& j : m.joints)
+      if (j.child == patella_) femur_ = j.parent;
+    const std::string lig = fmt::format("patellar_ligament_{}", sim.side);
+    for (std::size_t i = 0; i < m.links.size(); ++i)
+      if (m.links[i].name == lig) link_ = static_cast<int>(i);
+    if (patella_ >= 0 && femur_ >= 0) start_ = in_femur(sim, bodies::segment_poses(*sim.world, sim.body));
+  }
+  std::string name() const override { return "patella"; }
+  void on_step(const Sim& sim) override {
+    if (patella_ < 0 || femur_ < 0) return;
+    const auto poses = bodies::segment_poses(*sim.world, sim.body);
+    displacement_ = std::max(displacement_, (in_femur(sim, poses) - start_).norm());
+    if (link_ < 0) return;
+    const auto& l = sim.body.model.links[static_cast<std::size_t>(link_)];
+    const double len = (poses[static_cast<std::size_t>(l.a)].apply(l.on_a) - poses[static_cast<std::size_t>(l.b)].apply(l.on_b)).norm();
+    strain_ = std::max(strain_, (len - l.rest_length) / l.rest_length);
+  }
+  void finish(const Sim&, RunResult& r) override {
+    if (patella_ < 0 || femur_ < 0) return;
+    r.bones.patella_displacement_max_m = displacement_;
+    if (link_ >= 0) r.bones.patellar_ligament_strain_max = strain_;
+  }
+
+ private:
+  /// The patella's centre of mass in the femur's frame [m].
+  Vec3 in_femur(const Sim& sim, const std::vector<bodies::Pose>& poses) const {
+    const auto& seg = sim.body.model.segments[static_cast<std::size_t>(patella_)];
+    const Vec3 p = poses[static_cast<std::size_t>(patella_)].apply(seg.com);
+    return poses[static_cast<std::size_t>(femur_)].inverse().apply(p);
+  }
+  int patella_ = -1, femur_ = -1, link_ = -1;
+  Vec3 start_ = Vec3::Zero();
+  double displacement_ = 0.0, strain_ = -1.0;
+};
+
 class CentreOfMass final : public Recorder {
  public:
   std::string name() const override { return "com"; }
@@ -195,6 +236,7 @@ engine::Vec3 whole_body_com(const Sim& sim) {
 std::unique_ptr<Recorder> landmark_recorder(const Sim& sim) { return std::make_unique<Landmarks>(sim); }
 std::unique_ptr<Recorder> joint_recorder(const Sim& sim) { return std::make_unique<Joints>(sim); }
 std::unique_ptr<Recorder> com_recorder(const Sim&) { return std::make_unique<CentreOfMass>(); }
+std::unique_ptr<Recorder> patella_recorder(const Sim& sim) { return std::make_unique<Patella>(sim); }
 std::unique_ptr<Recorder> snapshot_recorder(const Sim& sim, std::vector<double> times_s) {
   return std::make_unique<Snapshots>(sim, std::move(times_s));
 }

@@ -73,13 +73,24 @@ class MuscleRecorder final : public Recorder {
 
 /// The swing leg (the struck side) of a gait rig: the first time its included knee angle reaches 177 deg (the
 /// paper's end of swing, Figure 10), checked every step and linearly interpolated between steps (the knee may stay
-/// above 177 deg for only a few ms, shorter than an output interval), and the largest included knee and hip angles.
+/// above 177 deg for only a few ms, shorter than an output interval), the largest included knee and hip angles, and
+/// the swing's first peak: the step of the largest knee angle before the knee first falls kPeakDrop below it (the
+/// paper's impact time, "the time required to reach the highest hip and knee angles"). Traces at the output samples:
+/// "swing_knee_included", "swing_hip_included" [deg].
 class SwingRecorder final : public Recorder {
  public:
   explicit SwingRecorder(const Sim& sim) { observe(sim); }
   std::string name() const override { return "swing"; }
   void on_step(const Sim& sim) override { observe(sim); }
-  void finish(const Sim&, RunResult& r) override { r.swing = facts_; }
+  void on_sample(const Sim&, SampleFrame&, std::vector<double>&) override {
+    knee_trace_.push_back(knee_prev_);
+    hip_trace_.push_back(hip_prev_);
+  }
+  void finish(const Sim&, RunResult& r) override {
+    r.swing = facts_;
+    r.traces.series["swing_knee_included"] = std::move(knee_trace_);
+    r.traces.series["swing_hip_included"] = std::move(hip_trace_);
+  }
 
  private:
   void observe(const Sim& sim) {
@@ -93,13 +104,27 @@ class SwingRecorder final : public Recorder {
                                  : t_prev_ + (t - t_prev_) * (kTarget - knee_prev_) / (knee - knee_prev_);
     facts_.knee_included_max_deg = std::max(facts_.knee_included_max_deg, knee);
     facts_.hip_included_max_deg = std::max(facts_.hip_included_max_deg, hip);
+    if (!peak_passed_) {
+      if (t_prev_ < 0.0 || knee > facts_.knee_at_peak_deg) {
+        facts_.peak_time_s = t;
+        facts_.knee_at_peak_deg = knee;
+        facts_.hip_at_peak_deg = hip;
+      } else if (knee < facts_.knee_at_peak_deg - kPeakDrop) {
+        peak_passed_ = true;
+      }
+      facts_.peak_reached = peak_passed_;
+    }
     t_prev_ = t;
     knee_prev_ = knee;
+    hip_prev_ = hip;
   }
 
   static constexpr double kTarget = 177.0;  ///< [deg] the paper's knee and hip angles at its impact times
+  static constexpr double kPeakDrop = 2.0;  ///< [deg] fall below the running maximum that ends the first peak
   SwingFacts facts_;
-  double t_prev_ = -1.0, knee_prev_ = 0.0;
+  double t_prev_ = -1.0, knee_prev_ = 0.0, hip_prev_ = 0.0;
+  bool peak_passed_ = false;
+  std::vector<double> knee_trace_, hip_trace_;
 };
 
 }  // namespace

@@ -128,6 +128,11 @@ struct BoneFacts {
   std::string femur_section, tibia_section;  ///< the struck leg's headline sections ("" if absent)
   std::optional<double> femur_force_peak_N, femur_moment_peak_Nm, tibia_force_peak_N, tibia_moment_peak_Nm;
   std::optional<double> knee_bending_max_deg, knee_shear_max_m;
+  /// The struck side's patella: the largest displacement of its centre in the frame of the bone it is hinged on
+  /// (the femur) from where it was at the run's start [m], and the patellar ligament's largest strain
+  /// (L - L0) / L0 [-] (the paper's 1D muscles pull the patella out of the joint; ours is hinged on the femoral
+  /// condyle axis and can only turn about it, so its pull shows as that turn and the ligament's stretch).
+  std::optional<double> patella_displacement_max_m, patellar_ligament_strain_max;
 };
 
 /// A kinematic snapshot: the segments' axes as line pieces in the x-z plane of the vehicle frame (y-z without
@@ -140,9 +145,10 @@ struct Snapshot {
 /// Time histories at the output samples, for the report and `compare` (the CSV files hold all of them).
 struct RunTraces {
   std::vector<double> t_s;
-  /// By name: "<landmark>_x", "<landmark>_z" (HC, T12, AC_R, AC_L, KR, KL, AR, AL; vehicle frame with a vehicle)
+  /// By name: "<landmark>_x", "<landmark>_z" (HC, C7, T12, AC_R, AC_L, KR, KL, AR, AL; vehicle frame with a vehicle)
   /// [m]; joint coordinates by name [deg | m]; "zone_<name>" [N]; "<section>_shear_N", "<section>_moment_Nm"
-  /// (resultants, struck side) [N, N·m]; "energy_kinetic", "energy_error" [J]; "soft_j_min" [-].
+  /// (resultants, struck side) [N, N·m]; "energy_kinetic", "energy_error" [J]; "soft_j_min" [-];
+  /// "swing_knee_included", "swing_hip_included" [deg] (the gait swing).
   std::map<std::string, std::vector<double>> series;
   std::vector<Snapshot> snapshots;
 };
@@ -173,6 +179,11 @@ struct MuscleFacts {
 struct SwingFacts {
   std::optional<double> time_to_177_s;  ///< first time the included knee angle reaches 177 deg [s]
   double knee_included_max_deg = 0.0, hip_included_max_deg = 0.0;
+  /// The swing's first peak: the time of the largest included knee angle before the knee first falls 2 deg below
+  /// it (the paper's impact time: the swing leg at its highest knee and hip angles) [s], and the angles then [deg].
+  /// peak_reached is false when the knee did not fall back within the run (peak_time_s is then its largest angle's).
+  double peak_time_s = 0.0, knee_at_peak_deg = 0.0, hip_at_peak_deg = 0.0;
+  bool peak_reached = false;
 };
 
 struct RunResult {

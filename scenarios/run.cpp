@@ -152,6 +152,7 @@ void add_run_recorders(Recorders& recorders, const Sim& sim, const std::string& 
   recorders.add(joint_recorder(sim));
   recorders.add(head_recorder(sim));
   recorders.add(com_recorder(sim));
+  recorders.add(patella_recorder(sim));
   recorders.add(section_recorder(sim));
   if (sim.vehicle) recorders.add(vehicle_recorder(sim));
   recorders.add(energy_audit(sim));

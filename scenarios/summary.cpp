@@ -135,6 +135,8 @@ void put_bones(const BoneFacts& b, json& sm) {
   sm["tibia_section"] = b.tibia_section;
   sm["knee_bending_max_deg"] = opt(b.knee_bending_max_deg);
   sm["knee_shear_max_m"] = opt(b.knee_shear_max_m);
+  sm["patella_displacement_max_m"] = opt(b.patella_displacement_max_m);
+  sm["patellar_ligament_strain_max"] = opt(b.patellar_ligament_strain_max);
 }
 
 void put_muscles(const MuscleFacts& m, json& sm) {
@@ -163,6 +165,10 @@ void put_swing(const SwingFacts& s, json& sm) {
   sm["swing_time_to_177_s"] = opt(s.time_to_177_s);
   sm["swing_knee_included_max_deg"] = s.knee_included_max_deg;
   sm["swing_hip_included_max_deg"] = s.hip_included_max_deg;
+  sm["swing_peak_time_s"] = s.peak_time_s;
+  sm["swing_peak_reached"] = s.peak_reached;
+  sm["swing_knee_at_peak_deg"] = s.knee_at_peak_deg;
+  sm["swing_hip_at_peak_deg"] = s.hip_at_peak_deg;
 }
 
 void flatten(const json& j, const std::string& prefix, json& out) {

@@ -96,12 +96,12 @@ TEST(LandmarkRecorder, WorldAndVehicleFrameColumnsAreTheLandmarksOfTheSegmentPos
 
   RunResult r;
   rec->finish(*sim, r);
-  for (const char* l : {"HC", "T12", "AC_R", "AC_L", "KR", "KL", "AR", "AL"}) {
+  for (const char* l : {"HC", "C7", "T12", "AC_R", "AC_L", "KR", "KL", "AR", "AL"}) {
     ASSERT_TRUE(r.traces.series.count(std::string(l) + "_x")) << l;
     EXPECT_EQ(r.traces.series.at(std::string(l) + "_x").size(), 4u) << l;
     EXPECT_EQ(r.traces.series.at(std::string(l) + "_z").size(), 4u) << l;
   }
-  EXPECT_EQ(r.traces.series.size(), 16u);  // only the report's landmarks
+  EXPECT_EQ(r.traces.series.size(), 18u);  // only the report's and the paper's (Figure 12) landmarks
   EXPECT_EQ(r.traces.series.at("HC_x"), hc_xv);  // in the vehicle frame
   EXPECT_EQ(r.traces.series.at("HC_z"), hc_zv);
 }
@@ -333,4 +333,46 @@ TEST(SnapshotRecorder, WithAVehicleThePiecesAreInItsXZPlane) {
     i += 3;
   }
   EXPECT_EQ(i, s.x_m.size());
+}
+
+// The struck patella's displacement on the femur and its ligament's strain, against the same quantities computed
+// from the engine's body poses (body frames at the segment COMs: a constant offset from the segment frames, which
+// cancels in the displacement) over a rigid gait swing, where the knee extends by 50 deg.
+TEST(PatellaRecorder, DisplacementOnTheFemurAndLigamentStrainOverTheSteps) {
+  auto sim = test::sim("gait-swing.yaml", {"simulation.backend=ode", "body.soft_muscles=false"});
+  const auto& m = sim->body.model;
+  const int patella = m.segment_index("patella_r");
+  ASSERT_GE(patella, 0);
+  int femur = -1;
+  for (const auto& j : m.joints)
+    if (j.child == patella) femur = j.parent;
+  ASSERT_GE(femur, 0);
+  const auto body = [&](int seg) { return sim->body.bodies[static_cast<std::size_t>(seg)]; };
+  const auto on_femur = [&] {
+    return sim->world->pose(body(femur)).inverse().transform(sim->world->pose(body(patella)).position);
+  };
+  const ped::bodies::LinkSpring* lig = nullptr;
+  for (const auto& l : m.links)
+    if (l.name == "patellar_ligament_r") lig = &l;
+  ASSERT_NE(lig, nullptr);
+  auto rec = patella_recorder(*sim);
+  const en::Vec3 p0 = on_femur();
+  double disp = 0.0, strain = -1.0;
+  for (int i = 0; i < 600; ++i) {
+    test::step(*sim);
+    rec->on_step(*sim);
+    disp = std::max(disp, (on_femur() - p0).norm());
+    const auto poses = ped::bodies::segment_poses(*sim->world, sim->body);
+    const double len = (poses[static_cast<std::size_t>(lig->a)].apply(lig->on_a) -
+                        poses[static_cast<std::size_t>(lig->b)].apply(lig->on_b)).norm();
+    strain = std::max(strain, (len - lig->rest_length) / lig->rest_length);
+  }
+  RunResult r;
+  rec->finish(*sim, r);
+  ASSERT_TRUE(r.bones.patella_displacement_max_m.has_value());
+  ASSERT_TRUE(r.bones.patellar_ligament_strain_max.has_value());
+  EXPECT_NEAR(*r.bones.patella_displacement_max_m, disp, 1e-9);
+  EXPECT_GT(disp, 0.005) << "the patella turns about the condyle axis as the knee extends";
+  EXPECT_NEAR(*r.bones.patellar_ligament_strain_max, strain, 1e-12);
+  EXPECT_TRUE(rec->file().empty()) << "no columns: traces of the result only";
 }

@@ -187,3 +187,27 @@ TEST(SwingRecorder, CrossingOf177DegIsInterpolatedBetweenTwoSamples) {
     }
   }
 }
+
+// The swing's first peak (the paper's impact time): the largest included knee angle before the knee falls 2 deg below
+// it, taken every step; against the 1 kHz samples of joints.csv (the same function of the same poses) and the
+// swing traces of the result (one value per sample).
+TEST(SwingRecorder, FirstPeakIsTheLargestKneeAngleBeforeTheKneeFallsBack) {
+  const auto r = test::run("gait-swing.yaml", with(kShortOde, {"simulation.duration_s=0.1"}), "peak");
+  ASSERT_TRUE(r.ok) << r.summary.dump(2);
+  const auto& s = r.summary;
+  for (const char* k : {"swing_peak_time_s", "swing_peak_reached", "swing_knee_at_peak_deg", "swing_hip_at_peak_deg"})
+    ASSERT_TRUE(s.contains(k)) << k;
+  EXPECT_EQ(s["swing_peak_reached"], true);
+  const auto joints = ped::csv::read((r.dir / "joints.csv").string());
+  const auto &t = joints.column("t_s"), &k = joints.column("knee_r_included_deg");
+  // the first sampled peak: the largest sample before one falls 2 deg below it
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < k.size() && k[i] > k[best] - 2.0; ++i)
+    if (k[i] > k[best]) best = i;
+  const double t_peak = s["swing_peak_time_s"].get<double>(), knee = s["swing_knee_at_peak_deg"].get<double>();
+  EXPECT_NEAR(t_peak, t[best], 1e-3 + 1e-9) << "within one output interval of the sampled peak";
+  EXPECT_GE(knee, k[best] - 1e-6);
+  EXPECT_LE(knee, k[best] + 0.5);
+  EXPECT_NEAR(knee, s["swing_knee_included_max_deg"].get<double>(), 1e-9) << "the first peak is the highest here";
+  EXPECT_LT(t_peak, 0.1);
+}
