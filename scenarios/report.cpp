@@ -59,6 +59,31 @@ nlohmann::json plot_json(const ReportPlot& p) {
   return j;
 }
 
+/// One section: its heading, paragraph, table (the cells of a column headed "agree" get the row's mark colour) and the
+/// container of its plots (filled by the script as "sec<k>").
+std::string section_html(const ReportSection& sec, std::size_t k) {
+  std::string h = "<section class=\"part\"><h2>" + html_escape(sec.title) + "</h2>\n";
+  if (!sec.text.empty()) h += "<p>" + html_escape(sec.text) + "</p>\n";
+  if (!sec.table.empty()) {
+    std::size_t mark = sec.table.front().size();
+    for (std::size_t c = 0; c < sec.table.front().size(); ++c)
+      if (sec.table.front()[c] == "agree") mark = c;
+    h += "<table class=\"part\">\n";
+    for (std::size_t i = 0; i < sec.table.size(); ++i) {
+      const std::string cls = i > 0 && i - 1 < sec.row_class.size() ? sec.row_class[i - 1] : "";
+      h += cls.empty() ? "<tr>" : "<tr class=\"" + html_escape(cls) + "\">";
+      for (std::size_t c = 0; c < sec.table[i].size(); ++c) {
+        const char* tag = i == 0 ? "th" : "td";
+        h += std::string("<") + tag + (i > 0 && c == mark ? " class=\"mark\"" : "") + ">" + html_escape(sec.table[i][c]) +
+             "</" + tag + ">";
+      }
+      h += "</tr>\n";
+    }
+    h += "</table>\n";
+  }
+  return h + "<div class=\"grid\" id=\"sec" + std::to_string(k) + "\"></div></section>\n";
+}
+
 constexpr const char* kStyle = R"(
 body{font-family:system-ui,-apple-system,"Segoe UI",Roboto,sans-serif;margin:0;background:#f6f7f9;color:#1d2330}
 header{background:#1d2330;color:#fff;padding:18px 28px}header h1{margin:0;font-size:22px}
@@ -74,6 +99,12 @@ table.compare td{font-weight:600;font-variant-numeric:tabular-nums}table.compare
 .card{background:#fff;box-shadow:0 1px 2px #0002;padding:10px 12px;border-radius:4px}
 .card h2{font-size:15px;margin:2px 0 8px}.card canvas{width:100%!important}
 footer{padding:12px 28px;color:#666;font-size:12px}
+section.part{margin-top:26px}section.part h2{font-size:18px;margin:0 0 6px}section.part p{max-width:1100px;font-size:14px;color:#333}
+table.part{border-collapse:collapse;background:#fff;box-shadow:0 1px 2px #0002;margin:8px 0 14px;font-size:13px}
+table.part th{padding:6px 10px;text-align:left;border-bottom:2px solid #1d2330}
+table.part td{padding:5px 10px;border-bottom:1px solid #e4e7ec;vertical-align:top;max-width:520px}
+tr.yes td.mark{color:#1b7f3b;font-weight:700}tr.no td.mark{color:#b3261e;font-weight:700}tr.na td.mark{color:#777}
+tr.no{background:#fdf1f0}tr.na{background:#f4f4f4}
 )";
 
 constexpr const char* kScript = R"(
@@ -104,7 +135,8 @@ constexpr const char* kScript = R"(
     const cv=document.createElement('canvas');card.appendChild(cv);root.appendChild(card);make(cv,p);});}
   function status(){const el=document.getElementById('ped-status');
     el.textContent=JSON.stringify({charts:window.pedCharts,errors:window.pedErrors});}
-  try{fill('plots',PED_REPORT.plots);fill('snaps',PED_REPORT.snapshots);document.body.dataset.ready='1';}
+  try{fill('plots',PED_REPORT.plots);fill('snaps',PED_REPORT.snapshots);
+    (PED_REPORT.sections||[]).forEach((s,i)=>fill('sec'+i,s));document.body.dataset.ready='1';}
   catch(e){window.pedErrors.push(String(e));document.body.dataset.ready='error';}
   status();
 })();
@@ -150,6 +182,12 @@ void write_report(const Report& r, const std::string& path, const std::string& c
   for (const auto& p : r.plots) data["plots"].push_back(plot_json(p));
   data["snapshots"] = nlohmann::json::array();
   for (const auto& p : r.snapshots) data["snapshots"].push_back(plot_json(p));
+  data["sections"] = nlohmann::json::array();
+  for (const auto& sec : r.sections) {
+    nlohmann::json list = nlohmann::json::array();
+    for (const auto& p : sec.plots) list.push_back(plot_json(p));
+    data["sections"].push_back(list);
+  }
 
   std::string html;
   html += "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>" + html_escape(r.title) +
@@ -171,7 +209,9 @@ void write_report(const Report& r, const std::string& path, const std::string& c
   }
   html += "<div class=\"grid\" id=\"plots\"></div>\n";
   if (!r.snapshots.empty()) html += "<h2 style=\"font-size:17px;margin:22px 0 0\">Kinematic snapshots</h2>\n";
-  html += "<div class=\"snaps\" id=\"snaps\"></div>\n</main>\n";
+  html += "<div class=\"snaps\" id=\"snaps\"></div>\n";
+  for (std::size_t k = 0; k < r.sections.size(); ++k) html += section_html(r.sections[k], k);
+  html += "</main>\n";
   html += "<footer>" + html_escape(r.footer) + "</footer>\n";
   // Machine-readable render status (charts drawn, points per chart, script errors) for automated checks.
   html += "<pre id=\"ped-status\" hidden></pre>\n";

@@ -31,6 +31,15 @@ struct ReportPlot {
   std::vector<Shade> shades = {};
 };
 
+/// A titled part of a page: a paragraph, a table (first row: the header; `row_class` per further row, a CSS class
+/// of the page: "yes" green, "no" red, "na" grey, "" none) and its plots.
+struct ReportSection {
+  std::string title, text;
+  std::vector<std::vector<std::string>> table;
+  std::vector<std::string> row_class;
+  std::vector<ReportPlot> plots;
+};
+
 struct Report {
   std::string title;
   std::string subtitle;
@@ -39,6 +48,7 @@ struct Report {
   std::vector<std::vector<std::string>> table;
   std::vector<ReportPlot> plots;
   std::vector<ReportPlot> snapshots;  ///< small multiples (kinematic snapshots)
+  std::vector<ReportSection> sections;  ///< after the plots and snapshots
   std::string footer;
 };
 

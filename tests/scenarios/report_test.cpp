@@ -90,3 +90,31 @@ TEST(Report, RendersInHeadlessChromiumWithDataInEveryPlot) {
   ASSERT_EQ(status["charts"].size(), 3u) << status.dump();
   for (const auto& c : status["charts"]) EXPECT_GT(c["points"].get<int>(), 0) << c.dump();
 }
+
+// Sections (ReportSection): heading, paragraph, a table whose "agree" column carries the row's mark, and a plot
+// container filled by the script; the page renders with the section's chart drawn.
+TEST(Report, SectionsHaveTheirTableMarksAndPlots) {
+  if (!ped::test::have_chartjs()) GTEST_SKIP() << ped::test::kNoChartJs;
+  const ped::test::TempDir tmp;
+  Report r = sample_report();
+  ReportSection sec{"Figure 13 <HIC>", "Head acceleration.", {{"quantity", "agree"}, {"HIC15", "no"}, {"peak", "yes"}},
+                    {"no", "yes"}, {}};
+  ReportPlot p{"section plot", "t [ms]", "a [g]", {}, std::nullopt, "", false};
+  p.series.push_back({"a", {0.0, 1.0, 2.0}, {0.0, 5.0, 1.0}, false, ""});
+  sec.plots.push_back(p);
+  r.sections.push_back(sec);
+  const std::string page = tmp / "report.html";
+  write_report(r, page);
+  std::ifstream in(page);
+  const std::string html((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(html.find("<h2>Figure 13 &lt;HIC&gt;</h2>"), std::string::npos);
+  EXPECT_NE(html.find("<tr class=\"no\"><td>HIC15</td><td class=\"mark\">no</td></tr>"), std::string::npos);
+  EXPECT_NE(html.find("<tr class=\"yes\"><td>peak</td><td class=\"mark\">yes</td></tr>"), std::string::npos);
+  EXPECT_NE(html.find("id=\"sec0\""), std::string::npos);
+  if (!ped::test::have_chromium()) GTEST_SKIP() << ped::test::kNoChromium;
+  const auto rr = ped::test::render_in_chromium(page, tmp / "profile");
+  ASSERT_TRUE(rr.error.empty()) << rr.error;
+  EXPECT_TRUE(rr.status["errors"].empty()) << rr.status.dump();
+  ASSERT_EQ(rr.status["charts"].size(), 4u) << rr.status.dump();  // 2 plots, 1 snapshot, 1 in the section
+  EXPECT_EQ(rr.status["charts"][3]["title"], "section plot");
+}
