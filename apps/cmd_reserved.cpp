@@ -18,7 +18,6 @@ struct Reserved {
 constexpr Reserved kReserved[] = {
     {"sweep", "Run a study (a sweep over scenario keys) on all cores or an MPI cluster, resumable"},
     {"validate", "Run the validation suite (analytic cases, second engine, published experiments) and report"},
-    {"reproduce", "Reproduce the paper's experiments: pedimpact reproduce paper"},
 };
 
 }  // namespace

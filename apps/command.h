@@ -26,8 +26,9 @@ struct Registry {
 void add_compare_command(CLI::App& app, Registry& reg);
 void add_injury_command(CLI::App& app, Registry& reg);
 void add_muscle_command(CLI::App& app, Registry& reg);
+void add_reproduce_command(CLI::App& app, Registry& reg);
 void add_run_command(CLI::App& app, Registry& reg);
-/// Names reserved for later issues (sweep, validate, reproduce): they say so and exit 2.
+/// Names reserved for later issues (sweep, validate): they say so and exit 2.
 void add_reserved_commands(CLI::App& app, Registry& reg);
 
 }  // namespace ped::app

@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   ped::app::add_compare_command(app, reg);
   ped::app::add_injury_command(app, reg);
   ped::app::add_muscle_command(app, reg);
+  ped::app::add_reproduce_command(app, reg);
   ped::app::add_reserved_commands(app, reg);
 
   try {

@@ -4,3 +4,4 @@ ped_module(NAME scenarios
           recorders_vtk.cpp energy_audit.cpp summary.cpp run_report.cpp run.cpp compare.cpp compare_page.cpp report.cpp vtk.cpp
   PUBLIC_DEPS ped::core ped::engine ped::bodies ped::soft_muscles ped::muscle_lines ped::muscles ped::vehicles ped::injury nlohmann_json::nlohmann_json
   PRIVATE_DEPS spdlog::spdlog Threads::Threads)
+add_subdirectory(reproduce)

@@ -17,7 +17,7 @@ function(ped_add_test)
                        PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT})
 endfunction()
 
-foreach(m IN ITEMS core engine injury muscles bodies bodies_paths bodies_soft bodies_soft_rig bodies_lines vehicles scenarios apps regression)
+foreach(m IN ITEMS core engine injury muscles bodies bodies_paths bodies_soft bodies_soft_rig bodies_lines vehicles scenarios reproduce apps regression)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${m}/CMakeLists.txt)
     add_subdirectory(${m})
   endif()

@@ -95,7 +95,12 @@ TEST(Pedimpact, HelpListsEverySubcommand) {
     ASSERT_NE(at, std::string::npos);
     EXPECT_THAT(r.out.substr(at + 1, r.out.find('\n', at + 1) - at - 1), ::testing::Not(HasSubstr("[not in this version yet]")));
   }
-  for (const char* sub : {"sweep", "validate", "reproduce"}) {  // each line says the command is reserved
+  {  // reproduce is no longer reserved
+    const std::size_t at = r.out.find("\n  reproduce ");
+    ASSERT_NE(at, std::string::npos);
+    EXPECT_THAT(r.out.substr(at + 1, r.out.find('\n', at + 1) - at - 1), ::testing::Not(HasSubstr("[not in this version yet]")));
+  }
+  for (const char* sub : {"sweep", "validate"}) {  // each line says the command is reserved
     const std::size_t at = r.out.find(std::string("\n  ") + sub + " ");
     ASSERT_NE(at, std::string::npos) << sub;
     EXPECT_THAT(r.out.substr(at + 1, r.out.find('\n', at + 1) - at - 1), HasSubstr("[not in this version yet]")) << sub;
@@ -223,7 +228,7 @@ TEST(Pedimpact, RunStandingRigidShortEndsInNormalTermination) {
 }
 
 TEST(Pedimpact, ReservedCommandsSaySoAndExitWith2) {
-  for (const std::string cmd : {"sweep", "validate", "reproduce"}) {
+  for (const std::string cmd : {"sweep", "validate"}) {
     SCOPED_TRACE(cmd);
     const ped::test::TempDir tmp;
     const std::string cwd = workdir(tmp);
@@ -424,3 +429,26 @@ TEST(Pedimpact, CheckpointOfAnotherPostureExits2InOneLine) {
 }
 
 }  // namespace
+
+// ---- pedimpact reproduce (scenarios/reproduce/reproduce.h) ---------------------------------------------------------
+
+TEST(Pedimpact, ReproduceSomethingElseThanThePaperIsBadInput) {
+  const ped::test::TempDir tmp;
+  const std::string cwd = workdir(tmp);
+  const Result r = pedimpact(tmp, cwd, {"reproduce", "thesis", "--quick"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, "pedimpact reproduce: error: reproduce: unknown experiment 'thesis' (expected: paper, the seed paper "
+                   "26-0163)\n");
+  EXPECT_TRUE(is_empty_dir(cwd));
+}
+
+TEST(Pedimpact, ReproduceWithABadOverrideRunsNothing) {
+  const ped::test::TempDir tmp;
+  const std::string cwd = workdir(tmp);
+  const Result r = pedimpact(tmp, cwd, {"reproduce", "paper", "--quick", "-o", "out", "--set", "simulation.dt_s=-1"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("pedimpact reproduce: error: variant 'swing-1d': 1 problem in "));
+  EXPECT_THAT(r.err, HasSubstr("gait-swing.yaml:\n  --set simulation.dt_s=-1: simulation.dt_s: expected a number in "
+                               "[1e-07, 0.01] s, found -1\n"));
+  EXPECT_FALSE(fs::exists(cwd + "/out")) << "nothing is written for bad input";
+}

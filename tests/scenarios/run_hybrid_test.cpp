@@ -11,8 +11,9 @@
 // - checkpoints: a hybrid run's muscles are saved and restored exactly (restore, then save again: the same numbers),
 //   and a passive run starts from its state without them;
 //   the paper's impact from the swing (scenarios/paper-impact-from-swing.yaml): the hybrid swing checkpointed at
-//   78 ms (its peak knee angle, measured), then the FCR at 20 km/h from that state, 150 ms of it: normal termination,
-//   energy residual <= 5 %, J_min > 0.1, the first contact within 1 ms of its planned time;
+//   78 ms (3 ms before its first peak, swing_peak_time_s 81 ms measured), then the FCR at 20 km/h from that state,
+//   150 ms of it: normal termination, energy residual <= 5 %, J_min > 0.1, the first contact within 1 ms of its
+//   planned time;
 // - bad input: ehtm_modified in the body (unstable at the scenario's step: refused naming the muscle and the step it
 //   would need) and hybrid on ode.
 #include <gmock/gmock.h>
