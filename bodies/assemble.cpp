@@ -240,7 +240,7 @@ AssembledBody assemble(en::World& world, const BodyModel& model_in, const std::v
       const bool hold = options.posture_hold && !c.translation;
       if (c.translation && out.translations_locked) continue;
       check_explicit(fmt::format("body model '{}': coordinate '{}'{}", m.name, c.name, hold ? " (law + posture hold)" : ""),
-                     k_law + (hold ? c.hold_kp : 0.0), c.law.damping + (hold ? c.hold_kd : 0.0), Ieff, dt,
+                     k_law + (hold ? c.hold_kp : 0.0), std::max(passive_damping(c.law, c.lo), passive_damping(c.law, c.hi)) + (hold ? c.hold_kd : 0.0), Ieff, dt,
                      c.translation ? "kg" : "kg*m^2");
     }
     out.hold_target.push_back(target);

@@ -233,6 +233,37 @@ void read_body(config::Document& doc, Specs& s) {
 
 // ---- joints.yaml -------------------------------------------------------------------------------------
 
+/// progressive_stops: {onset_<u>: [lo, hi], rom_<u>: [lo, hi], m_rom_Nm: [lo, hi], exponent, damping_Nms_per_rad}
+/// (<u> deg or mm, N and N·s/m for translations); the onsets inside the ranges of motion, lo < hi.
+void read_progressive_stops(const Value& p, bool translation, PassiveLaw& law) {
+  const double ang = translation ? mm : deg;
+  const std::string u = translation ? "mm" : "deg";
+  law.has_progressive_stops = true;
+  auto& x = law.progressive_stops;
+  const auto pair = [&](const std::string& key, double scale, double& lo, double& hi) {
+    Value a = p[key];
+    if (a.size() != 2) a.error(fmt::format("expected [lo, hi], found {} values", a.size()));
+    lo = a.at(0).number() * scale;
+    hi = a.at(1).number() * scale;
+  };
+  pair("onset_" + u, ang, x.lo_onset, x.hi_onset);
+  pair("rom_" + u, ang, x.lo_rom, x.hi_rom);
+  pair(translation ? "m_rom_N" : "m_rom_Nm", 1.0, x.m_lo, x.m_hi);
+  if (!(x.hi_onset > x.lo_onset))
+    p["onset_" + u].error(fmt::format("progressive stop: onset hi must be > lo, found [{:g}, {:g}] {}", x.lo_onset / ang,
+                                      x.hi_onset / ang, u));
+  if (!(x.lo_rom < x.lo_onset && x.hi_rom > x.hi_onset))
+    p["rom_" + u].error(fmt::format("progressive stop: the range of motion [{:g}, {:g}] {} must lie beyond the onsets "
+                                    "[{:g}, {:g}] {} on both sides",
+                                    x.lo_rom / ang, x.hi_rom / ang, u, x.lo_onset / ang, x.hi_onset / ang, u));
+  if (!(x.m_lo >= 0.0 && x.m_hi >= 0.0))
+    p[translation ? "m_rom_N" : "m_rom_Nm"].error(
+        fmt::format("progressive stop: loads at the range of motion must be >= 0, found [{:g}, {:g}]", x.m_lo, x.m_hi));
+  x.exponent = p["exponent"].number(config::between(1.0 + 1e-9, 9.0));
+  x.damping = p[translation ? "damping_Ns_per_m" : "damping_Nms_per_rad"].number_or(
+      0.0, config::non_negative(translation ? "N·s/m" : "N·m·s/rad"));
+}
+
 void read_law(const Value& v, bool translation, PassiveLaw& law) {
   if (!v.present()) return;
   const double ang = translation ? mm : deg;  // unit of q-like keys
@@ -277,6 +308,7 @@ void read_law(const Value& v, bool translation, PassiveLaw& law) {
     x.transition = p["transition_" + q_unit].number_or(0.0, config::non_negative(q_unit)) * ang;
     if (!(x.hi > x.lo)) p.error(fmt::format("hi_{} must be > lo_{}", q_unit, q_unit));
   }
+  if (v["progressive_stops"].present()) read_progressive_stops(v["progressive_stops"], translation, law);
   const std::string d_key = translation ? "damping_Ns_per_m" : "damping_Nms_per_rad";
   law.damping = v[d_key].number_or(0.0, config::non_negative(translation ? "N·s/m" : "N·m·s/rad"));
 }
@@ -334,6 +366,14 @@ void read_joints(config::Document& doc, Specs& s) {
         c[rk].error("expected [lo, hi]");
       }
       read_law(c["law"], has_t, C.law);
+      const ProgressiveStops& ps = C.law.progressive_stops;
+      if (C.law.has_progressive_stops && range.size() == 2 && !(ps.lo_rom > C.lo && ps.hi_rom < C.hi)) {
+        const double u = has_t ? mm : deg;
+        c["law"]["progressive_stops"][has_t ? "rom_mm" : "rom_deg"].error(fmt::format(
+            "joint '{}' coordinate '{}': the progressive stops' range of motion [{:g}, {:g}] {} must lie inside the hard range "
+            "{} [{:g}, {:g}] (the engine's rigid backstop beyond the compliant stops)",
+            J.name, C.name, ps.lo_rom / u, ps.hi_rom / u, has_t ? "mm" : "deg", rk, C.lo / u, C.hi / u));
+      }
       J.coords.push_back(C);
     }
     const int want_rot = J.type == Joint::Type::hinge ? 1 : J.type == Joint::Type::universal ? 2 : 3;

@@ -30,6 +30,32 @@ double stops_slope(const LimitStops& s, double q) {
   return 0.0;
 }
 
+/// Engagement x >= 0 of the progressive stop that q is beyond (0 inside the onsets); `side` +1 upper, -1 lower.
+double progressive_x(const ProgressiveStops& s, double q, int& side) {
+  side = 0;
+  if (q > s.hi_onset) return side = 1, (q - s.hi_onset) / (s.hi_rom - s.hi_onset);
+  if (q < s.lo_onset) return side = -1, (s.lo_onset - q) / (s.lo_onset - s.lo_rom);
+  return 0.0;
+}
+
+double progressive_load(const ProgressiveStops& s, double q) {
+  int side = 0;
+  const double x = progressive_x(s, q, side);
+  if (side == 0) return 0.0;
+  const double m = side > 0 ? s.m_hi : s.m_lo, n = s.exponent;
+  const double mag = x <= 1.0 ? m * std::pow(x, n) : m * (1.0 + n * (x - 1.0));
+  return -side * mag;
+}
+
+double progressive_slope(const ProgressiveStops& s, double q) {
+  int side = 0;
+  const double x = progressive_x(s, q, side);
+  if (side == 0) return 0.0;
+  const double m = side > 0 ? s.m_hi : s.m_lo, n = s.exponent;
+  const double span = side > 0 ? s.hi_rom - s.hi_onset : s.lo_onset - s.lo_rom;
+  return -m * n * std::pow(std::min(x, 1.0), n - 1.0) / span;  // d tau / d q (d x / d q = side / span)
+}
+
 }  // namespace
 
 double passive_elastic(const PassiveLaw& law, double q) {
@@ -46,10 +72,20 @@ double passive_elastic(const PassiveLaw& law, double q) {
     if (p.m_ref > 0.0 && d != 0.0) tau -= std::copysign(p.m_ref * std::pow(std::abs(d) / p.q_ref, p.exponent), d);
   }
   if (law.has_stops) tau += stops_load(law.stops, q);
+  if (law.has_progressive_stops) tau += progressive_load(law.progressive_stops, q);
   return tau;
 }
 
-double passive_load(const PassiveLaw& law, double q, double qdot) { return passive_elastic(law, q) - law.damping * qdot; }
+double passive_damping(const PassiveLaw& law, double q) {
+  double d = law.damping;
+  if (law.has_progressive_stops) {
+    int side = 0;
+    d += law.progressive_stops.damping * std::min(progressive_x(law.progressive_stops, q, side), 1.0);
+  }
+  return d;
+}
+
+double passive_load(const PassiveLaw& law, double q, double qdot) { return passive_elastic(law, q) - passive_damping(law, q) * qdot; }
 
 double passive_stiffness(const PassiveLaw& law, double q) {
   double k = 0.0;  // d tau / d q (negative for a restoring spring)
@@ -71,6 +107,7 @@ double passive_stiffness(const PassiveLaw& law, double q) {
     }
   }
   if (law.has_stops) k += stops_slope(law.stops, q);
+  if (law.has_progressive_stops) k += progressive_slope(law.progressive_stops, q);
   return k;
 }
 

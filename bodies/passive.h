@@ -10,6 +10,13 @@
 //   stops (one-sided limit springs in the manner of OpenSim CoordinateLimitForce, anatomy-am50.md §1.7c;
 //   C1: quadratic over the transition width w, then linear with slope k):
 //       d = q - hi > 0:  tau = -k d^2 / (2 w)  (d < w),  -k (d - w/2)  (d >= w);  mirror image below lo
+//   progressive stops (compliant stops that stiffen up to the impact range of motion and absorb energy; the
+//   neck, data/bodies/am50/joints.yaml): beyond the onset on, with x = (q - on) / (rom - on) > 0 on the upper
+//   side (mirror image below the lower onset),
+//       elastic  tau = -M_rom x^n  (x <= 1),  -M_rom (1 + n (x - 1))  (x > 1: linear with the slope at the range)
+//       damping  tau = -c_stop min(x, 1) qdot  (engaged in proportion to x up to the range, full beyond it)
+//   with n > 1, so that moment, stiffness and damping are continuous at the onset (C1 elastic part);
+//   M_rom is the moment at the range of motion rom, c_stop the damping of the engaged stop;
 //   damping:  tau = -d qdot
 // Units: rotations q [rad], tau [N·m], k [N·m/rad], d [N·m·s/rad]; translations q [m], tau = force [N],
 // k [N/m], d [N·s/m]. All parameters in SI; files carry degrees/mm in the key names.
@@ -46,6 +53,16 @@ struct LimitStops {
   double transition = 0.0;  ///< quadratic onset width w [rad | m], >= 0
 };
 
+/// Compliant stops beyond [lo_onset, hi_onset] that stiffen as a power up to the range of motion [lo_rom, hi_rom]
+/// (moment m_lo / m_hi there), linear beyond it, with a damping engaged with the stop.
+struct ProgressiveStops {
+  double lo_onset = 0.0, hi_onset = 0.0;  ///< [rad | m], lo_onset < hi_onset
+  double lo_rom = 0.0, hi_rom = 0.0;      ///< [rad | m], lo_rom < lo_onset, hi_rom > hi_onset
+  double m_lo = 0.0, m_hi = 0.0;          ///< load magnitude at the range of motion [N·m | N], >= 0
+  double exponent = 2.0;                  ///< n, > 1
+  double damping = 0.0;                   ///< c_stop of the fully engaged stop [N·m·s/rad | N·s/m], >= 0
+};
+
 /// A passive law on one joint coordinate (terms present when their flag is set).
 struct PassiveLaw {
   bool has_double_exponential = false;
@@ -54,6 +71,8 @@ struct PassiveLaw {
   PowerSpring power;
   bool has_stops = false;
   LimitStops stops;
+  bool has_progressive_stops = false;
+  ProgressiveStops progressive_stops;
   double damping = 0.0;  ///< d [N·m·s/rad | N·s/m], >= 0
 };
 
@@ -63,5 +82,7 @@ double passive_elastic(const PassiveLaw& law, double q);
 double passive_load(const PassiveLaw& law, double q, double qdot);
 /// d(elastic)/dq at q (analytic), used for stability estimates of explicit application.
 double passive_stiffness(const PassiveLaw& law, double q);
+/// Damping coefficient at q: d plus the engaged part of the progressive stops' c_stop [N·m·s/rad | N·s/m].
+double passive_damping(const PassiveLaw& law, double q);
 
 }  // namespace ped::bodies

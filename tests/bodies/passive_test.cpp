@@ -67,6 +67,79 @@ TEST(PassiveTest, StiffnessIsTheDerivative) {
   }
 }
 
+/// Onsets -0.3 / 0.25 rad, ranges of motion -0.9 / 0.7 rad, moments there 60 / 100 N·m, n = 3, c_stop 3 N·m·s/rad.
+ProgressiveStops neck_like() { return {-0.3, 0.25, -0.9, 0.7, 60.0, 100.0, 3.0, 3.0}; }
+
+TEST(PassiveTest, ProgressiveStopsStiffenUpToTheRangeOfMotion) {
+  PassiveLaw law;
+  law.has_progressive_stops = true;
+  law.progressive_stops = neck_like();
+  EXPECT_EQ(passive_elastic(law, 0.0), 0.0);
+  EXPECT_EQ(passive_elastic(law, 0.25), 0.0);
+  EXPECT_EQ(passive_damping(law, 0.1), 0.0);
+  // x = (q - 0.25) / 0.45: tau = -100 x^3 up to the range, then linear with the slope 3 * 100 / 0.45 there.
+  EXPECT_NEAR(passive_elastic(law, 0.25 + 0.5 * 0.45), -100.0 * 0.125, 1e-12);
+  EXPECT_NEAR(passive_elastic(law, 0.7), -100.0, 1e-12);
+  EXPECT_NEAR(passive_elastic(law, 0.8), -100.0 - 300.0 / 0.45 * 0.1, 1e-9);
+  EXPECT_NEAR(passive_elastic(law, -0.9), 60.0, 1e-12);  // the lower side with its own moment
+  // Stiffening: |d tau / d q| grows monotonically from the onset to the range of motion, then stays.
+  double k_prev = 0.0;
+  for (double q = 0.26; q <= 0.7; q += 0.01) {
+    const double k = -passive_stiffness(law, q);
+    EXPECT_GT(k, k_prev) << "q = " << q;
+    k_prev = k;
+  }
+  EXPECT_NEAR(-passive_stiffness(law, 0.9), 300.0 / 0.45, 1e-9);
+  // Damping engaged with the stop: half at x = 0.5, full beyond the range.
+  EXPECT_NEAR(passive_damping(law, 0.25 + 0.5 * 0.45), 1.5, 1e-12);
+  EXPECT_NEAR(passive_damping(law, 1.0), 3.0, 1e-12);
+  EXPECT_NEAR(passive_load(law, 1.0, 2.0), passive_elastic(law, 1.0) - 6.0, 1e-12);
+}
+
+TEST(PassiveTest, ProgressiveStopsAreContinuous) {
+  PassiveLaw law;
+  law.has_progressive_stops = true;
+  law.progressive_stops = neck_like();
+  const double e = 1e-7;
+  for (double q : {-0.9, -0.3, 0.25, 0.7}) {  // onsets (C1) and ranges of motion (C1: value and slope)
+    EXPECT_NEAR(passive_elastic(law, q - e), passive_elastic(law, q + e), 1e-3) << "q = " << q;  // slope * 2e-7 rad
+    EXPECT_NEAR(passive_stiffness(law, q - e), passive_stiffness(law, q + e), 1e-3) << "q = " << q;
+    EXPECT_NEAR(passive_damping(law, q - e), passive_damping(law, q + e), 1e-5) << "q = " << q;
+  }
+  for (double q : {-1.2, -0.95, -0.6, -0.31, 0.3, 0.5, 0.71, 1.1}) {  // the analytic slope is the derivative
+    const double h = 1e-6;
+    const double num = (passive_elastic(law, q + h) - passive_elastic(law, q - h)) / (2 * h);
+    EXPECT_NEAR(passive_stiffness(law, q), num, 1e-4 * (1 + std::abs(num))) << "q = " << q;
+  }
+}
+
+TEST(PassiveTest, ProgressiveStopsStoreAndAbsorbEnergy) {
+  PassiveLaw law;
+  law.has_progressive_stops = true;
+  law.progressive_stops = neck_like();
+  // Elastic energy from the onset to the range of motion: integral of M x^n over the span = M span / (n + 1).
+  const int N = 200000;
+  double stored = 0.0;
+  for (int i = 0; i < N; ++i) {
+    const double q = 0.25 + (i + 0.5) * 0.45 / N;
+    stored -= passive_elastic(law, q) * 0.45 / N;
+  }
+  EXPECT_NEAR(stored, 100.0 * 0.45 / 4.0, 1e-6);
+  // One cycle q = A sin(w t) through both stops: the elastic part gives back what it took (net work 0), the
+  // damping absorbs  integral c_stop min(x, 1) qdot^2 dt > 0.
+  const double A = 1.0, w = 20.0, T = 2.0 * M_PI / w;
+  double w_elastic = 0.0, w_total = 0.0, absorbed = 0.0;
+  for (int i = 0; i < N; ++i) {
+    const double t = (i + 0.5) * T / N, q = A * std::sin(w * t), qd = A * w * std::cos(w * t), dt = T / N;
+    w_elastic += passive_elastic(law, q) * qd * dt;
+    w_total += passive_load(law, q, qd) * qd * dt;
+    absorbed += passive_damping(law, q) * qd * qd * dt;
+  }
+  EXPECT_NEAR(w_elastic, 0.0, 1e-6);
+  EXPECT_GT(absorbed, 1.0);  // [J]
+  EXPECT_NEAR(w_total, -absorbed, 1e-6 * absorbed);
+}
+
 // Independent evaluation of a law as written in the YAML file.
 double yaml_law(const YAML::Node& law, bool translation, double q, double qd) {
   const double u = translation ? mm : deg;
@@ -100,6 +173,25 @@ double yaml_law(const YAML::Node& law, bool translation, double q, double qd) {
     if (q < lo) tau += side(lo - q, klo);
   }
   const char* dk = translation ? "damping_Ns_per_m" : "damping_Nms_per_rad";
+  if (law["progressive_stops"]) {
+    const auto s = law["progressive_stops"];
+    const auto on = s["onset_" + qs], rom = s["rom_" + qs], m = s[translation ? "m_rom_N" : "m_rom_Nm"];
+    const double n = s["exponent"].as<double>(), c = s[dk] ? s[dk].as<double>() : 0.0;
+    auto side = [&](double d, double span, double M) {  // d > 0 beyond the onset: (elastic magnitude, engagement)
+      const double x = d / span;
+      return std::pair<double, double>{x <= 1 ? M * std::pow(x, n) : M * (1 + n * (x - 1)), std::min(x, 1.0)};
+    };
+    const double lo_on = on[0].as<double>() * u, hi_on = on[1].as<double>() * u;
+    const double lo_rom = rom[0].as<double>() * u, hi_rom = rom[1].as<double>() * u;
+    if (q > hi_on) {
+      const auto [mag, x] = side(q - hi_on, hi_rom - hi_on, m[1].as<double>());
+      tau -= mag + c * x * qd;
+    }
+    if (q < lo_on) {
+      const auto [mag, x] = side(lo_on - q, lo_on - lo_rom, m[0].as<double>());
+      tau += mag - c * x * qd;
+    }
+  }
   if (law[dk]) tau -= law[dk].as<double>() * qd;
   return tau;
 }
@@ -120,7 +212,7 @@ TEST(PassiveTest, EveryJointLawEqualsTheDataFile) {
         const auto [ji, ci] = m.coordinate(name);
         ASSERT_GE(ji, 0) << name;
         const PassiveLaw& law = m.joints[static_cast<std::size_t>(ji)].coords[static_cast<std::size_t>(ci)].law;
-        for (double f : {0.02, 0.3, 0.5, 0.8, 0.98}) {
+        for (double f : {0.02, 0.1, 0.3, 0.5, 0.8, 0.9, 0.98}) {
           const double q = lo + f * (hi - lo), qd = 0.7 * (f - 0.4);
           const double want = yaml_law(c["law"], tr, q, qd);
           EXPECT_NEAR(passive_load(law, q, qd), want, 1e-9 * (1 + std::abs(want))) << name << " at " << q;
