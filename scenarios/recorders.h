@@ -23,8 +23,12 @@ std::unique_ptr<Recorder> landmark_recorder(const Sim& sim);
 /// Joint coordinates and included knee/hip angles (joints.csv); traces by coordinate name; the struck knee's
 /// bending and shear maxima.
 std::unique_ptr<Recorder> joint_recorder(const Sim& sim);
+/// Steps at an engine hard joint limit, per joint (every step, within 0.25 deg or 0.25 mm of the limit).
+std::unique_ptr<Recorder> joint_limit_recorder(const Sim& sim);
 /// Head COG acceleration, the finite difference of the head's COM velocity over every step, and whether the
-/// head touches the vehicle in each step; HIC15/HIC36, 3 ms clip, peak, risk, and the HIC15 spike warning.
+/// head touches the vehicle in each step; HIC15/HIC36, 3 ms clip, peak, risk, and the HIC15 warning (a spike
+/// window, a run without head contact, or a joint at an engine hard limit inside the window: reads
+/// RunResult::joint_limits, so it finishes after joint_limit_recorder()).
 std::unique_ptr<Recorder> head_recorder(const Sim& sim);
 /// Whole-body centre of mass: rigid segments and soft-body nodes.
 std::unique_ptr<Recorder> com_recorder(const Sim& sim);

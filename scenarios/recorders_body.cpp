@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <map>
 
@@ -123,6 +124,43 @@ class Joints final : public Recorder {
   std::vector<std::vector<double>> traces_;  ///< per coordinate, as written [deg | m]
 };
 
+class JointLimits final : public Recorder {
+ public:
+  static constexpr double kTolRad = 0.25 * units::deg, kTolM = 0.25e-3;
+  explicit JointLimits(const Sim& sim) : steps_(sim.body.model.joints.size(), 0), times_(steps_.size()) {}
+  std::string name() const override { return "joint_limits"; }
+  void on_step(const Sim& sim) override {
+    const auto& m = sim.body.model;
+    const bodies::JointState js = bodies::joint_state(*sim.world, sim.body);
+    for (std::size_t j = 0; j < m.joints.size(); ++j) {
+      bool at = false;
+      for (std::size_t k = 0; k < m.joints[j].coords.size(); ++k) {
+        const auto& c = m.joints[j].coords[k];
+        if (c.translation && sim.body.translations_locked) continue;
+        const double q = js.q[j][k], tol = c.translation ? kTolM : kTolRad;
+        at |= q >= c.hi - tol || q <= c.lo + tol;
+      }
+      if (!at) continue;
+      ++steps_[j];
+      times_[j].push_back(sim.world->time());
+    }
+  }
+  void finish(const Sim& sim, RunResult& r) override {
+    auto& f = r.joint_limits;
+    f.tolerance_rad = kTolRad;
+    f.tolerance_m = kTolM;
+    for (std::size_t j = 0; j < steps_.size(); ++j) {
+      const std::string& name = sim.body.model.joints[j].name;
+      f.steps[name] = steps_[j];
+      if (steps_[j] > 0) f.times_s[name] = std::move(times_[j]);
+    }
+  }
+
+ private:
+  std::vector<std::int64_t> steps_;
+  std::vector<std::vector<double>> times_;
+};
+
 class CentreOfMass final : public Recorder {
  public:
   std::string name() const override { return "com"; }
@@ -194,6 +232,7 @@ engine::Vec3 whole_body_com(const Sim& sim) {
 
 std::unique_ptr<Recorder> landmark_recorder(const Sim& sim) { return std::make_unique<Landmarks>(sim); }
 std::unique_ptr<Recorder> joint_recorder(const Sim& sim) { return std::make_unique<Joints>(sim); }
+std::unique_ptr<Recorder> joint_limit_recorder(const Sim& sim) { return std::make_unique<JointLimits>(sim); }
 std::unique_ptr<Recorder> com_recorder(const Sim&) { return std::make_unique<CentreOfMass>(); }
 std::unique_ptr<Recorder> snapshot_recorder(const Sim& sim, std::vector<double> times_s) {
   return std::make_unique<Snapshots>(sim, std::move(times_s));

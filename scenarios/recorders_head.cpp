@@ -100,6 +100,16 @@ std::string Head::neck_at_limit(const Sim& sim, const RunResult& r, const injury
   return out;
 }
 
+/// The joints with steps at an engine hard limit inside the HIC15 window, "name (n)" each, "" for none.
+std::string joints_at_limit_in(const JointLimitFacts& f, const injury::HicResult& hic) {
+  std::string out;
+  for (const auto& [joint, times] : f.times_s) {
+    const auto n = std::count_if(times.begin(), times.end(), [&](double t) { return t >= hic.t1_s && t <= hic.t2_s; });
+    if (n > 0) out += fmt::format("{}{} ({})", out.empty() ? "" : ", ", joint, n);
+  }
+  return out;
+}
+
 void Head::finish(const Sim& sim, RunResult& r) {
   if (t_.size() < 16) return;
   HeadFacts hf;
@@ -120,6 +130,7 @@ void Head::finish(const Sim& sim, RunResult& r) {
           "the head did not touch the vehicle in this run (it ends at {:.1f} ms): HIC15 = {:.1f} over {:.2f}-{:.2f} ms "
           "is not a head-impact value",
           1e3 * t_.back(), h.hic15.value, 1e3 * h.hic15.t1_s, 1e3 * h.hic15.t2_s);
+      hf.warning_kind = "no_head_contact";
       r.warnings.push_back(hf.warning);
     } else if (h.hic15.value > 0.0 && (share == 0.0 || window < 1.0e-3)) {
       hf.warning = fmt::format(
@@ -127,7 +138,18 @@ void Head::finish(const Sim& sim, RunResult& r) {
           "spike of the head acceleration ({:.0f} g), not a head-impact pulse{}",
           1e3 * h.hic15.t1_s, 1e3 * h.hic15.t2_s, 1e3 * window, 100.0 * share, h.peak_g.value,
           at_limit.empty() ? "" : "; at its peak the neck is at a hard joint limit: " + at_limit);
+      hf.warning_kind = "spike";
       r.warnings.push_back(hf.warning);
+    } else if (h.hic15.value > 0.0) {
+      const std::string in_window = joints_at_limit_in(r.joint_limits, h.hic15);
+      if (!in_window.empty()) {
+        hf.warning = fmt::format(
+            "inside the HIC15 window ({:.2f}-{:.2f} ms) a joint is at an engine hard limit (steps in the window: {}): "
+            "the limit's constraint impulse is in the head acceleration",
+            1e3 * h.hic15.t1_s, 1e3 * h.hic15.t2_s, in_window);
+        hf.warning_kind = "joint_limit";
+        r.warnings.push_back(hf.warning);
+      }
     }
   }
   hf.t_s = t_;

@@ -76,7 +76,22 @@ struct HeadFacts {
   injury::HeadAssessment assessment;
   std::optional<double> contact_share;  ///< share of the HIC15 window with the head on the vehicle [-]
   std::string warning;                  ///< set when the HIC15 window is an impulsive spike, not a head impact
+  /// Why `warning` is set: "no_head_contact", "spike" (shorter than 1 ms or without head contact) or "joint_limit"
+  /// (a joint at an engine hard limit inside the window); "" without a warning.
+  std::string warning_kind;
   std::vector<double> t_s;              ///< every step [s]
+};
+
+/// Steps spent at an engine hard limit (joints.yaml range_deg / range_mm, the engine's rigid joint limit): a
+/// coordinate is at its limit when it is within `tolerance` of it after the step (locked coordinates, e.g. the
+/// knee translations on ode, never are).
+struct JointLimitFacts {
+  double tolerance_rad = 0.0, tolerance_m = 0.0;
+  /// Per joint (e.g. "neck_lower", "knee_r"), every joint of the body, 0 included: steps with any coordinate at a
+  /// limit.
+  std::map<std::string, std::int64_t> steps;
+  /// Per joint with steps at a limit: the world times of those steps [s] (the HIC15 window check).
+  std::map<std::string, std::vector<double>> times_s;
 };
 
 struct ZoneFacts {
@@ -188,6 +203,7 @@ struct RunResult {
   std::optional<HeadFacts> head;
   std::optional<VehicleFacts> vehicle;
   BoneFacts bones;
+  JointLimitFacts joint_limits;
   std::optional<MuscleFacts> muscles;
   std::optional<SwingFacts> swing;
   std::vector<std::string> warnings;

@@ -146,10 +146,12 @@ void write_files(const RunResult& r, output::RunDirectory& out, const RunOptions
 
 }  // namespace
 
-// The joints before the head: the HIC15 warning reads the neck's joint traces in finish().
+// The joints and the joint limits before the head: the HIC15 warning reads the neck's joint traces and the steps
+// at a joint limit in finish().
 void add_run_recorders(Recorders& recorders, const Sim& sim, const std::string& dir, spdlog::logger& log) {
   recorders.add(landmark_recorder(sim));
   recorders.add(joint_recorder(sim));
+  recorders.add(joint_limit_recorder(sim));
   recorders.add(head_recorder(sim));
   recorders.add(com_recorder(sim));
   recorders.add(section_recorder(sim));

@@ -179,6 +179,9 @@ void flatten(const json& j, const std::string& prefix, json& out) {
 
 void put_summary(const RunResult& r, json& sm) {
   put_run(r, sm);
+  json limits = json::object();  // every joint, 0 included
+  for (const auto& [joint, n] : r.joint_limits.steps) limits[joint] = n;
+  sm["joint_limit_steps"] = limits;
   if (r.head) put_head(*r.head, sm);
   if (r.vehicle) put_vehicle(*r.vehicle, sm);
   put_bones(r.bones, sm);

@@ -403,7 +403,8 @@ TEST_P(ScenarioRegression, MatchesItsReference) {
     opt.report = false;
     r = run_scenario(s, nullptr, opt);
     now["quantities"] = summary_quantities(r, kImpactKeys);
-    now["quantities"]["hic15_spike_warning"] = r.head.has_value() && !r.head->warning.empty();
+    now["quantities"]["hic15_spike_warning"] =
+        r.head.has_value() && (r.head->warning_kind == "spike" || r.head->warning_kind == "no_head_contact");
     now["trajectory"] = head_trajectory(r);
     now["trajectory_frame"] = "vehicle frame V (x rearward, z up), head COG (HC), every 10 ms";
   } else {

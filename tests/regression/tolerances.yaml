@@ -70,8 +70,10 @@ quantities:
     kind: exact
     unit: "-"
     why: >-
-      summary.json has hic15_warning: the HIC15 window is an impulsive spike (shorter than 1 ms or without head
-      contact), not a head-impact pulse (a boolean)
+      summary.json has hic15_warning for a spike or a run without head contact (RunResult HeadFacts::warning_kind
+      "spike" or "no_head_contact"): the HIC15 window is an impulsive spike (shorter than 1 ms or without head
+      contact), not a head-impact pulse (a boolean; a warning only for a joint at an engine limit inside the window
+      does not count)
   head_impact_time_s:
     kind: absolute
     value: 1.0e-4

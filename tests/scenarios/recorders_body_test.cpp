@@ -212,6 +212,45 @@ TEST_P(JointRecorder, ColumnsCarryTheirUnitsAndValuesAreTheJointStateInDegrees) 
 
 INSTANTIATE_TEST_SUITE_P(Engines, JointRecorder, ::testing::Values("ode", "bullet"));
 
+// Steps at an engine hard limit: every joint is keyed (0 included); a coordinate counts when it is within 0.25 deg
+// (0.25 mm) of its range after the step, the locked knee translations on ode never. The struck knee's flexion range
+// is moved (in the model the recorder reads, not in the engine) to 0.2 deg above its starting value, so that the
+// knee is at the limit for a counted number of steps.
+TEST(JointLimitRecorder, CountsTheStepsWithinTheToleranceOfAHardLimitPerJoint) {
+  auto sim = test::sim("tb024/fcr-40kmh.yaml", kRigidOde);
+  auto& m = sim->body.model;
+  const auto [kj, kc] = m.coordinate("knee_r_flexion");
+  auto& knee = m.joints[static_cast<std::size_t>(kj)].coords[static_cast<std::size_t>(kc)];
+  knee.hi = bd::joint_state(*sim->world, sim->body).value(m, "knee_r_flexion") + 0.2 * units::deg;
+  auto rec = joint_limit_recorder(*sim);
+  EXPECT_TRUE(rec->columns().empty());  // summary.json only
+  std::map<std::string, std::int64_t> want;
+  std::map<std::string, std::vector<double>> times;
+  for (const auto& j : m.joints) want[j.name] = 0;
+  for (int n = 1; n <= 40; ++n) {
+    test::step(*sim);
+    rec->on_step(*sim);
+    const auto js = bd::joint_state(*sim->world, sim->body);
+    for (std::size_t j = 0; j < m.joints.size(); ++j) {
+      bool at = false;
+      for (std::size_t k = 0; k < m.joints[j].coords.size(); ++k) {
+        const auto& c = m.joints[j].coords[k];
+        if (c.translation && sim->body.translations_locked) continue;
+        const double tol = c.translation ? 0.25e-3 : 0.25 * units::deg, q = js.q[j][k];
+        at = at || q >= c.hi - tol || q <= c.lo + tol;
+      }
+      if (at) ++want[m.joints[j].name], times[m.joints[j].name].push_back(sim->world->time());
+    }
+  }
+  RunResult r;
+  rec->finish(*sim, r);
+  EXPECT_EQ(r.joint_limits.steps, want);
+  EXPECT_GT(want["knee_r"], 0);
+  EXPECT_EQ(r.joint_limits.times_s, times);
+  EXPECT_DOUBLE_EQ(r.joint_limits.tolerance_rad, 0.25 * units::deg);
+  EXPECT_DOUBLE_EQ(r.joint_limits.tolerance_m, 0.25e-3);
+}
+
 TEST(ComRecorder, IsTheMassWeightedMeanOfTheBodies) {
   auto sim = test::sim("standing.yaml", kRigidOde);
   auto rec = com_recorder(*sim);

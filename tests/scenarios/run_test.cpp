@@ -103,7 +103,8 @@ TEST(StandingRunSoft, FullBodyWithSoftLegMusclesStandsOneSecond) {
 // range for AM50 models on a family car, roughly 120-150 ms at 40 km/h; the Euro NCAP v7.0 HIT-WAD example spans
 // 98-138 ms): head impact 110-150 ms (measured 116.2 / 114.6 ms), on the bonnet or windscreen beyond the bonnet
 // leading edge (WAD > 1.2 m; measured 1.910 / 1.894 m), first contact on the bumper at the planned 5 ms, energy
-// balance within the issue's 5 % (0.79 / 4.9 %), and no HIC15 spike warning.
+// balance within the issue's 5 % (0.79 / 4.9 %), and no HIC15 spike warning (a warning for other joints at an engine limit
+// inside the window may be there).
 TEST(ImpactRun, Fcr40PassiveIsPlausibleAndAgreesOnBothEngines) {
   const std::vector<std::string> common{"vehicle.speed_kmh=40", "output.sample_rate_hz=1000", "body.soft_muscles=false"};
   auto set_b = common, set_o = common;
@@ -128,7 +129,11 @@ TEST(ImpactRun, Fcr40PassiveIsPlausibleAndAgreesOnBothEngines) {
     // Energy balance within the issue's 5 % (measured 0.79 % bullet, 4.88 % ode).
     EXPECT_LT(s["energy_error_max"].get<double>(), 0.05) << s["backend"];
     EXPECT_NEAR(s["first_contact_time_s"].get<double>(), 0.005, 2e-4);
-    EXPECT_FALSE(s.contains("hic15_warning")) << s["hic15_warning"];  // a head-impact pulse (window ~14 ms)
+    // A head-impact pulse (window ~14 ms), not a spike; the warning for other joints at their rigid limits inside
+    // the window (ankles, hips, shoulders, thoracic: issue 15) may be there.
+    if (s.contains("hic15_warning")) {
+      EXPECT_THAT(s["hic15_warning"].get<std::string>(), HasSubstr("a joint is at an engine hard limit"));
+    }
     EXPECT_GT(s["hic15_head_contact_share"].get<double>(), 0.5);
   }
   const double hb = b.summary["head_impact_time_s"], ho = o.summary["head_impact_time_s"];

@@ -50,6 +50,8 @@ RunResult sample_result() {
   r.bones.femur_moment_peak_Nm = 514.0;
   r.bones.femur_force_peak_N = 4317.0;
   r.bones.knee_bending_max_deg = 20.0;
+  r.joint_limits.steps = {{"knee_r", 12}, {"neck_lower", 0}};
+  r.joint_limits.times_s = {{"knee_r", std::vector<double>(12, 0.01)}};
   return r;
 }
 
@@ -75,6 +77,7 @@ TEST(Summary, EveryResultKeyIsWrittenWithItsValue) {
   EXPECT_EQ(sm["risk_ais3plus"], 0.205);
   EXPECT_EQ(sm["hic15_head_contact_share"], 0.8);
   EXPECT_FALSE(sm.contains("hic15_warning"));
+  EXPECT_EQ(sm["joint_limit_steps"], (json{{"knee_r", 12}, {"neck_lower", 0}}));  // every joint, 0 kept; no times
   EXPECT_EQ(sm["head_impact_time_s"], 0.1162);
   EXPECT_EQ(sm["head_impact_zone"], "windscreen");
   EXPECT_EQ(sm["wad_head_m"], 1.910);
