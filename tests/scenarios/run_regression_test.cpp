@@ -1,5 +1,6 @@
 // The scenario run against its own earlier results (regression tier, not validation): the paper case with the
-// soft leg muscles against the rigid body's head impact time, and the HIC15 spike flag on the SUV at 50 km/h.
+// soft leg muscles against the rigid body's head impact time, and the SUV at 50 km/h's HIC15 window (once a neck-limit
+// spike, now the head impact).
 #include "scenarios/run.h"
 
 #include <gmock/gmock.h>
@@ -58,18 +59,29 @@ TEST(ImpactRun, PaperCaseWithSoftLegMusclesRunsToTheEnd) {
 }
 
 
-// A HIC15 that is not a head-impact pulse is flagged: the SUV at 50 km/h (rigid body, bullet) throws the head
-// sideways until the neck's lateral bending reaches its hard limit (22.5 deg per joint, joints.yaml) within one
-// step, and the constraint impulse is a 0.5 ms, ~1000 g spike of the head acceleration that sets the HIC15 window
-// (measured: HIC15 4502 over 70.6-71.1 ms while the head lies on the bonnet since 63.6 ms).
-TEST(ImpactRun, AHic15FromAnImpulsiveSpikeIsFlaggedWithTheJointAtItsLimit) {
+// The SUV at 50 km/h (rigid body, bullet) threw the head sideways until the neck's lateral bending met its rigid
+// limit (22.5 deg per joint) within one step: a 0.5 ms, ~1000 g spike set the HIC15 window (HIC15 4502 over
+// 70.6-71.1 ms, the head on the bonnet since 63.6 ms), flagged by hic15_warning. With the progressive neck stops
+// (joints.yaml, issue 15) no neck joint reaches its backstop, the window is the head's impact (it holds the head
+// contact, the head is on the vehicle in most of it, and it lasts more than 1 ms), and the warning, if any, names the other joints at an engine
+// limit inside the window, not a spike.
+TEST(ImpactRun, TheSuv50HeadImpactIsNoLongerANeckLimitSpike) {
   const auto r = run("tb024/suv-50kmh.yaml", {"output.sample_rate_hz=10000"}, "suv50_spike");
   ASSERT_TRUE(r.ok) << r.summary.dump(2);
   const auto& s = r.summary;
-  ASSERT_TRUE(s.contains("hic15_warning")) << s.dump(2);
-  const std::string w = s["hic15_warning"];
-  EXPECT_THAT(w, HasSubstr("is an impulsive spike of the head acceleration"));
-  EXPECT_THAT(w, HasSubstr("at its peak the neck is at a hard joint limit: neck_lower_lateral (22.5 deg)"));
-  EXPECT_LT(s["hic15_t2_s"].get<double>() - s["hic15_t1_s"].get<double>(), 1e-3);
+  EXPECT_EQ(s["joint_limit_steps"]["neck_lower"], 0);
+  EXPECT_EQ(s["joint_limit_steps"]["neck_upper"], 0);
+  const double t1 = s["hic15_t1_s"], t2 = s["hic15_t2_s"];
+  EXPECT_GT(t2 - t1, 1e-3);
+  const double head_contact = s["first_contact_time_s"].get<double>() + s["head_impact_time_s"].get<double>();
+  EXPECT_LE(t1, head_contact);  // measured: window 65.6-80.6 ms, head contact at 71.6 ms
+  EXPECT_GE(t2, head_contact);
+  EXPECT_GT(s["hic15_head_contact_share"].get<double>(), 0.5);
+  if (s.contains("hic15_warning")) {
+    const std::string w = s["hic15_warning"];
+    EXPECT_THAT(w, HasSubstr("a joint is at an engine hard limit"));
+    EXPECT_THAT(w, ::testing::Not(HasSubstr("neck")));
+    EXPECT_THAT(w, ::testing::Not(HasSubstr("impulsive spike")));
+  }
 }
 

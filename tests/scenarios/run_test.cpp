@@ -160,3 +160,34 @@ TEST(ImpactRun, Fcr40PassiveIsPlausibleAndAgreesOnBothEngines) {
   RecordProperty("head_trajectory_max_dev_m", std::to_string(max_dev));
 }
 
+
+// Issue 15, the neck: on the rigid TB024 FCR at 50 km/h (scenarios/tb024/fcr-50kmh.yaml) no neck joint reaches its
+// engine backstop on either engine (joint_limit_steps 0), so the HIC15 window is the head's impact on both (it holds
+// the head contact, more than 1 ms long) and the engines agree within the issue's 15 % on HIC15 and 5 % on the head
+// impact time (measured: HIC15 1484 / 1613, +8.7 %; head impact time 96.1 / 95.5 ms). hic15_warning is not yet
+// absent: other joints (ankles, shoulders, elbows, thoracic) still meet their rigid limits inside the window
+// (docs/bodies.md, "Neck"); the warning must then be that one, never a spike or a neck joint.
+TEST(ImpactRun, Tb024Fcr50RigidNeckOffItsLimitsAndTheEnginesAgreeOnHic15) {
+  const auto b = run("tb024/fcr-50kmh.yaml", {"simulation.backend=bullet"}, "tb024_fcr50_bullet");
+  const auto o = run("tb024/fcr-50kmh.yaml", {"simulation.backend=ode"}, "tb024_fcr50_ode");
+  for (const auto* r : {&b, &o}) {
+    ASSERT_TRUE(r->ok) << r->summary.dump(2);
+    const auto& s = r->summary;
+    EXPECT_EQ(s["joint_limit_steps"]["neck_lower"], 0) << s["backend"];
+    EXPECT_EQ(s["joint_limit_steps"]["neck_upper"], 0) << s["backend"];
+    const double t1 = s["hic15_t1_s"], t2 = s["hic15_t2_s"];
+    const double contact = s["first_contact_time_s"].get<double>() + s["head_impact_time_s"].get<double>();
+    EXPECT_GT(t2 - t1, 1e-3) << s["backend"];
+    EXPECT_LE(t1, contact) << s["backend"];
+    EXPECT_GE(t2, contact) << s["backend"];
+    if (s.contains("hic15_warning")) {
+      const std::string w = s["hic15_warning"];
+      EXPECT_THAT(w, HasSubstr("a joint is at an engine hard limit")) << s["backend"];
+      EXPECT_THAT(w, ::testing::Not(HasSubstr("neck"))) << s["backend"];
+    }
+  }
+  const double hb = b.summary["hic15"], ho = o.summary["hic15"];
+  EXPECT_LT(std::abs(ho - hb) / hb, 0.15) << "HIC15 bullet " << hb << ", ode " << ho;
+  const double tb = b.summary["head_impact_time_s"], to = o.summary["head_impact_time_s"];
+  EXPECT_LT(std::abs(to - tb) / tb, 0.05) << "head impact time bullet " << tb << " s, ode " << to << " s";
+}

@@ -11,7 +11,8 @@
 # (femur_r, tibia_r): a bone as child means its proximal piece, as parent its distal piece.
 #
 # Laws (bodies/passive.h): double_exponential (Anderson & Pandy 1999, gait2392 sign, q_ap = sign * q),
-# power (linear + odd power), stops (one-sided C1 limit springs), damping. Hard limits (range_*) are
+# power (linear + odd power), stops (one-sided C1 limit springs), progressive_stops (compliant stops stiffening
+# up to an impact range of motion, with their own damping), damping. Hard limits (range_*) are
 # enforced by the engine's joint limits. Units in the keys; angles in degrees unless the key says _rad.
 #
 # Sources: [F]/[S] tags as in anatomy-am50.md. A&P coefficients: antoinefalisse/3dpredictsim
@@ -20,22 +21,48 @@
 
 joints:
   neck_lower:
-    # C7/T1. Each of the two neck joints takes half of the cervical range of motion: flexion 60, extension 70,
-    # lateral flexion 45, rotation 75 deg [S] (anatomy-am50.md §1.6). Stiffness: no public cervical data
-    # (anatomy-am50.md §6 item 4): UNCONFIRMED linear spring + limit stops 10 deg inside the hard range,
-    # stop slope from the OpenSim ToyLanding lumbar CoordinateLimitForce, 20 N·m/deg over 10 deg [F] scaled
-    # down 10x for the neck (UNCONFIRMED).
+    # C7/T1. The two neck joints are in series: both carry the head-neck moment, each takes half of the head's
+    # angle relative to the torso, so each joint's law is the whole-neck moment-angle curve at twice its angle.
+    # Whole-neck points (head relative to torso):
+    #  - voluntary range [S] (anatomy-am50.md §1.6): flexion 60, extension 70, lateral flexion 45, rotation 75 deg;
+    #  - flexion: 108 N·m at 78 deg, extension: 69 N·m at 106 deg: the upper ends of the moment and head-rotation
+    #    corridors of the Hybrid III neck pendulum test (49 CFR 572.33(b)(1), flexion moment 88-108 N·m, rotation
+    #    64-78 deg; extension moment 52-69 N·m, rotation 81-106 deg), corridors derived from the volunteer and PMHS
+    #    head-neck responses of Mertz & Patrick 1971 (SAE 710855). UNCONFIRMED as a moment-angle point: the
+    #    regulation's moment and rotation peaks are 5-10 ms apart in a dynamic test; here they are paired as one
+    #    point of a quasi-static curve; the numbers are quoted from memory of the regulation text, not read from a
+    #    copy in /work/shared;
+    #  - below the voluntary range the relaxed neck carries little: Bishop et al. 1994 (Clin Biomech 9:193-198,
+    #    volunteers, slow loading) found tolerable moments below 10 N·m on average in flexion, extension and lateral
+    #    bending, a lower bound for the impact neck (their abstract).
+    # Law per joint: the linear spring below (UNCONFIRMED, as before) plus progressive stops (bodies/passive.h):
+    # onset at half the voluntary range, moment x^3 up to the impact range of motion (rom_deg, half the whole-neck
+    # angle of the points above), linear beyond with the slope there; m_rom_Nm is the whole-neck moment minus the
+    # linear spring's part at rom (flexion 108 - 10 * 0.681 = 101.2; extension 69 - 10 * 0.925 = 59.7 N·m).
+    # Lateral bending and axial rotation: no moment-angle data in /work/shared (anatomy-am50.md §6 item 4):
+    # UNCONFIRMED: lateral impact range 70 deg whole-neck (35 per joint; the voluntary 45 deg plus the margin that
+    # flexion has, 78 against 60 deg) at the extension moment 69 N·m (69 - 10 * 0.611 = 62.9 N·m in the stop);
+    # rotation 90 deg whole-neck (45 per joint, the voluntary 75 deg plus 15) at 30 N·m (30 - 5 * 0.785 = 26.1).
+    # Exponent 3 UNCONFIRMED (a shape between the toe region and the linear stop). Stop damping 3 N·m·s/rad
+    # UNCONFIRMED (no dynamic neck damping data at hand; a probe with the neck damping x4 removed the limit-hit
+    # spikes, issue 15); it is engaged with the stop, so it absorbs energy where the neck is loaded.
+    # range_deg: the engine's rigid backstop, 25 deg (lateral 20 deg: the middle Euler axis must stay below 90 deg)
+    # beyond the impact range of motion, the same on bullet and ode; the TB024 matrix does not reach it
+    # (docs/bodies.md, "Neck").
     type: ball
     parent: upper_torso
     child: neck
     at: CERV
     coordinates:
-      - {name: flexion, rotation_axis: [0, 1, 0], range_deg: [-35, 30],
-         law: {power: {k_lin_Nm_per_rad: 10.0}, stops: {lo_deg: -25, hi_deg: 20, k_lo_Nm_per_deg: 2.0, k_hi_Nm_per_deg: 2.0, transition_deg: 5}, damping_Nms_per_rad: 0.5}}
-      - {name: lateral, rotation_axis: [1, 0, 0], range_deg: [-22.5, 22.5],
-         law: {power: {k_lin_Nm_per_rad: 10.0}, stops: {lo_deg: -12.5, hi_deg: 12.5, k_lo_Nm_per_deg: 2.0, k_hi_Nm_per_deg: 2.0, transition_deg: 5}, damping_Nms_per_rad: 0.5}}
-      - {name: rotation, rotation_axis: [0, 0, 1], range_deg: [-37.5, 37.5],
-         law: {power: {k_lin_Nm_per_rad: 5.0}, stops: {lo_deg: -27.5, hi_deg: 27.5, k_lo_Nm_per_deg: 1.0, k_hi_Nm_per_deg: 1.0, transition_deg: 5}, damping_Nms_per_rad: 0.5}}
+      - {name: flexion, rotation_axis: [0, 1, 0], range_deg: [-78, 64],
+         law: {power: {k_lin_Nm_per_rad: 10.0}, damping_Nms_per_rad: 0.5,
+               progressive_stops: {onset_deg: [-17.5, 15], rom_deg: [-53, 39], m_rom_Nm: [59.7, 101.2], exponent: 3, damping_Nms_per_rad: 3.0}}}
+      - {name: lateral, rotation_axis: [1, 0, 0], range_deg: [-55, 55],
+         law: {power: {k_lin_Nm_per_rad: 10.0}, damping_Nms_per_rad: 0.5,
+               progressive_stops: {onset_deg: [-11.25, 11.25], rom_deg: [-35, 35], m_rom_Nm: [62.9, 62.9], exponent: 3, damping_Nms_per_rad: 3.0}}}
+      - {name: rotation, rotation_axis: [0, 0, 1], range_deg: [-70, 70],
+         law: {power: {k_lin_Nm_per_rad: 5.0}, damping_Nms_per_rad: 0.5,
+               progressive_stops: {onset_deg: [-18.75, 18.75], rom_deg: [-45, 45], m_rom_Nm: [26.1, 26.1], exponent: 3, damping_Nms_per_rad: 3.0}}}
   neck_upper:
     # C0/C1 (head-neck joint at the mid-gonion level, the lower end of de Leva's head segment). As neck_lower.
     type: ball
@@ -43,12 +70,15 @@ joints:
     child: head
     at: MIDG
     coordinates:
-      - {name: flexion, rotation_axis: [0, 1, 0], range_deg: [-35, 30],
-         law: {power: {k_lin_Nm_per_rad: 10.0}, stops: {lo_deg: -25, hi_deg: 20, k_lo_Nm_per_deg: 2.0, k_hi_Nm_per_deg: 2.0, transition_deg: 5}, damping_Nms_per_rad: 0.5}}
-      - {name: lateral, rotation_axis: [1, 0, 0], range_deg: [-22.5, 22.5],
-         law: {power: {k_lin_Nm_per_rad: 10.0}, stops: {lo_deg: -12.5, hi_deg: 12.5, k_lo_Nm_per_deg: 2.0, k_hi_Nm_per_deg: 2.0, transition_deg: 5}, damping_Nms_per_rad: 0.5}}
-      - {name: rotation, rotation_axis: [0, 0, 1], range_deg: [-37.5, 37.5],
-         law: {power: {k_lin_Nm_per_rad: 5.0}, stops: {lo_deg: -27.5, hi_deg: 27.5, k_lo_Nm_per_deg: 1.0, k_hi_Nm_per_deg: 1.0, transition_deg: 5}, damping_Nms_per_rad: 0.5}}
+      - {name: flexion, rotation_axis: [0, 1, 0], range_deg: [-78, 64],
+         law: {power: {k_lin_Nm_per_rad: 10.0}, damping_Nms_per_rad: 0.5,
+               progressive_stops: {onset_deg: [-17.5, 15], rom_deg: [-53, 39], m_rom_Nm: [59.7, 101.2], exponent: 3, damping_Nms_per_rad: 3.0}}}
+      - {name: lateral, rotation_axis: [1, 0, 0], range_deg: [-55, 55],
+         law: {power: {k_lin_Nm_per_rad: 10.0}, damping_Nms_per_rad: 0.5,
+               progressive_stops: {onset_deg: [-11.25, 11.25], rom_deg: [-35, 35], m_rom_Nm: [62.9, 62.9], exponent: 3, damping_Nms_per_rad: 3.0}}}
+      - {name: rotation, rotation_axis: [0, 0, 1], range_deg: [-70, 70],
+         law: {power: {k_lin_Nm_per_rad: 5.0}, damping_Nms_per_rad: 0.5,
+               progressive_stops: {onset_deg: [-18.75, 18.75], rom_deg: [-45, 45], m_rom_Nm: [26.1, 26.1], exponent: 3, damping_Nms_per_rad: 3.0}}}
   thoracic:
     # Thoracolumbar joint at the xiphoid level between the de Leva upper and middle trunk. Range and stiffness
     # UNCONFIRMED (rib cage stiffens the thoracic spine; half of the lumbar range, stops as the ToyLanding lumbar
