@@ -98,12 +98,13 @@ TEST(StandingRunSoft, FullBodyWithSoftLegMusclesStandsOneSecond) {
 // Issue "vehicles and the impact scenario": the shipped FCR 40 km/h passive run on Bullet and on ODE.
 // Reference: the other engine, both claimed to agree on the rigid body: head impact time within 5 %, the head
 // trajectory in the vehicle frame within 50 mm up to the impact, the same first-contact and head-impact zones,
-// WAD within 2 %, femur bending moment within 10 % (measured: 1.4 %, 25 mm, equal, 0.9 %, 1.0 %).
+// WAD within 2 %, femur bending moment within 10 % (measured with the progressive neck: 1.1 %, -, equal, 0.8 %,
+// 1.0 %; the trajectory's 25 mm was measured with the old neck).
 // Plausibility guards, not acceptance limits (tb024-and-pedestrian-data.md §2.5 gives only a low-confidence
 // range for AM50 models on a family car, roughly 120-150 ms at 40 km/h; the Euro NCAP v7.0 HIT-WAD example spans
-// 98-138 ms): head impact 110-150 ms (measured 116.2 / 114.6 ms), on the bonnet or windscreen beyond the bonnet
-// leading edge (WAD > 1.2 m; measured 1.910 / 1.894 m), first contact on the bumper at the planned 5 ms, energy
-// balance within the issue's 5 % (0.79 / 4.9 %), and no HIC15 spike warning (a warning for other joints at an engine limit
+// 98-138 ms): head impact 110-150 ms (measured 117.5 / 116.2 ms), on the bonnet or windscreen beyond the bonnet
+// leading edge (WAD > 1.2 m; measured 1.910 / 1.895 m), first contact on the bumper at the planned 5 ms, energy
+// balance within the issue's 5 % (0.46 / 3.2 %), and no HIC15 spike warning (a warning for other joints at an engine limit
 // inside the window may be there).
 TEST(ImpactRun, Fcr40PassiveIsPlausibleAndAgreesOnBothEngines) {
   const std::vector<std::string> common{"vehicle.speed_kmh=40", "output.sample_rate_hz=1000", "body.soft_muscles=false"};
@@ -126,7 +127,7 @@ TEST(ImpactRun, Fcr40PassiveIsPlausibleAndAgreesOnBothEngines) {
     // so its WAD is above 0.8 m).
     EXPECT_GT(s["wad_head_m"].get<double>(), 1.2);
     EXPECT_EQ(s["first_contact_zone"], "bumper");
-    // Energy balance within the issue's 5 % (measured 0.79 % bullet, 4.88 % ode).
+    // Energy balance within the issue's 5 % (measured 0.46 % bullet, 3.18 % ode).
     EXPECT_LT(s["energy_error_max"].get<double>(), 0.05) << s["backend"];
     EXPECT_NEAR(s["first_contact_time_s"].get<double>(), 0.005, 2e-4);
     // A head-impact pulse (window ~14 ms), not a spike; the warning for other joints at their rigid limits inside
@@ -138,8 +139,9 @@ TEST(ImpactRun, Fcr40PassiveIsPlausibleAndAgreesOnBothEngines) {
   }
   const double hb = b.summary["head_impact_time_s"], ho = o.summary["head_impact_time_s"];
   EXPECT_LT(std::abs(hb - ho) / hb, 0.05) << "HIT bullet " << hb << " s, ode " << ho << " s";
-  // The same impact on both engines (measured: HIT 1.4 %, WAD 0.8 %, femur moment 0.4 % apart). HIC15 is not
-  // compared: where a neck joint reaches its hard limit the engines' constraint impulses differ (issue 15).
+  // The same impact on both engines (measured: HIT 1.1 %, WAD 0.8 %, femur moment 1.0 % apart). HIC15 is not
+  // compared here: with the progressive neck the engines still differ by 22 % on this case (689 / 841), not yet
+  // traced (issue 15, docs/bodies.md "Neck").
   EXPECT_EQ(b.summary["head_impact_zone"], o.summary["head_impact_zone"]);
   const auto rel = [&](const char* k) {
     return std::abs(b.summary[k].get<double>() - o.summary[k].get<double>()) / std::abs(b.summary[k].get<double>());
