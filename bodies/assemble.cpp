@@ -239,8 +239,9 @@ AssembledBody assemble(en::World& world, const BodyModel& model_in, const std::v
       const double k_law = std::max(std::abs(passive_stiffness(c.law, c.lo)), std::abs(passive_stiffness(c.law, c.hi)));
       const bool hold = options.posture_hold && !c.translation;
       if (c.translation && out.translations_locked) continue;
+      const double d_law = std::max(passive_damping(c.law, c.lo), passive_damping(c.law, c.hi));  // stops engaged
       check_explicit(fmt::format("body model '{}': coordinate '{}'{}", m.name, c.name, hold ? " (law + posture hold)" : ""),
-                     k_law + (hold ? c.hold_kp : 0.0), std::max(passive_damping(c.law, c.lo), passive_damping(c.law, c.hi)) + (hold ? c.hold_kd : 0.0), Ieff, dt,
+                     k_law + (hold ? c.hold_kp : 0.0), d_law + (hold ? c.hold_kd : 0.0), Ieff, dt,
                      c.translation ? "kg" : "kg*m^2");
     }
     out.hold_target.push_back(target);

@@ -85,7 +85,9 @@ double passive_damping(const PassiveLaw& law, double q) {
   return d;
 }
 
-double passive_load(const PassiveLaw& law, double q, double qdot) { return passive_elastic(law, q) - passive_damping(law, q) * qdot; }
+double passive_load(const PassiveLaw& law, double q, double qdot) {
+  return passive_elastic(law, q) - passive_damping(law, q) * qdot;
+}
 
 double passive_stiffness(const PassiveLaw& law, double q) {
   double k = 0.0;  // d tau / d q (negative for a restoring spring)
