@@ -200,7 +200,7 @@ items:
     source: "Kinematic response: 'the impact point on the HBM's head is on the bonnet across all modelling approaches'"
     ours: impact.passive.head_impact_zone
     agree: {equals: bonnet}
-    why: "The head lands where our generic FCR's zones say (data/vehicles/fcr.yaml)."
+    why: "Not traced. The passive head lands behind the bonnet's rear edge of our generic FCR (data/vehicles/fcr.yaml, placeholder geometry), the active ones in front of it: the edge lies between the models' head contact points."
   - id: figure12.head_zone.1d
     section: figure12
     quantity: "head impact zone, 1D"
@@ -209,7 +209,7 @@ items:
     source: "Kinematic response"
     ours: impact.1d.head_impact_zone
     agree: {equals: bonnet}
-    why: "The head lands where our generic FCR's zones say (data/vehicles/fcr.yaml)."
+    why: "Not traced. The passive head lands behind the bonnet's rear edge of our generic FCR (data/vehicles/fcr.yaml, placeholder geometry), the active ones in front of it: the edge lies between the models' head contact points."
   - id: figure12.head_zone.hybrid
     section: figure12
     quantity: "head impact zone, hybrid"
@@ -218,7 +218,7 @@ items:
     source: "Kinematic response"
     ours: impact.hybrid.head_impact_zone
     agree: {equals: bonnet}
-    why: "The head lands where our generic FCR's zones say (data/vehicles/fcr.yaml)."
+    why: "Not traced. The passive head lands behind the bonnet's rear edge of our generic FCR (data/vehicles/fcr.yaml, placeholder geometry), the active ones in front of it: the edge lies between the models' head contact points."
   - id: figure12.similar
     section: figure12
     quantity: "head path: hybrid nearer the passive one than 1D (rms distance until head contact)"
@@ -259,7 +259,7 @@ items:
     source: "Kinematic response: 'Hybrid – 120.7, EHTM – 216.8, and Passive – 160.7'"
     ours: impact.passive.hic15
     agree: {ratio_within: 2}
-    why: "Our head strikes the bonnet in a short, hard pulse (the HIC15 window of 2-7 ms lies (almost) wholly inside the head contact: hic15_head_contact_share in the run's summary.json); the generic FCR's bonnet stiffness is a placeholder (data/vehicles/fcr.yaml: class-typical public data, not the TB024 values; issue 15), where the paper's bonnet is an FE structure."
+    why: "Our head strikes the vehicle in a short, hard pulse (the HIC15 window of 4-5 ms lies inside the head contact: hic15_head_contact_share in the run's summary.json) at 7.7-8.6 m/s: the generic FCR's bonnet and windscreen stiffnesses are placeholders (data/vehicles/fcr.yaml: class-typical public data, not the TB024 values), where the paper's are FE structures; and the far arm's shoulder and elbow (in the 1D run also the struck ankle) are at their rigid engine limits inside the window (the run's hic15_warning, joint_limit_steps; issue 15)."
   - id: figure13.hic15.1d
     section: figure13
     quantity: "HIC15, 1D"
@@ -268,7 +268,7 @@ items:
     source: "Kinematic response"
     ours: impact.1d.hic15
     agree: {ratio_within: 2}
-    why: "Our head strikes the bonnet in a short, hard pulse (the HIC15 window of 2-7 ms lies (almost) wholly inside the head contact: hic15_head_contact_share in the run's summary.json); the generic FCR's bonnet stiffness is a placeholder (data/vehicles/fcr.yaml: class-typical public data, not the TB024 values; issue 15), where the paper's bonnet is an FE structure."
+    why: "Our head strikes the vehicle in a short, hard pulse (the HIC15 window of 4-5 ms lies inside the head contact: hic15_head_contact_share in the run's summary.json) at 7.7-8.6 m/s: the generic FCR's bonnet and windscreen stiffnesses are placeholders (data/vehicles/fcr.yaml: class-typical public data, not the TB024 values), where the paper's are FE structures; and the far arm's shoulder and elbow (in the 1D run also the struck ankle) are at their rigid engine limits inside the window (the run's hic15_warning, joint_limit_steps; issue 15)."
   - id: figure13.hic15.hybrid
     section: figure13
     quantity: "HIC15, hybrid"
@@ -277,7 +277,7 @@ items:
     source: "Kinematic response"
     ours: impact.hybrid.hic15
     agree: {ratio_within: 2}
-    why: "Our head strikes the bonnet in a short, hard pulse (the HIC15 window of 2-7 ms lies (almost) wholly inside the head contact: hic15_head_contact_share in the run's summary.json); the generic FCR's bonnet stiffness is a placeholder (data/vehicles/fcr.yaml: class-typical public data, not the TB024 values; issue 15), where the paper's bonnet is an FE structure."
+    why: "Our head strikes the vehicle in a short, hard pulse (the HIC15 window of 4-5 ms lies inside the head contact: hic15_head_contact_share in the run's summary.json) at 7.7-8.6 m/s: the generic FCR's bonnet and windscreen stiffnesses are placeholders (data/vehicles/fcr.yaml: class-typical public data, not the TB024 values), where the paper's are FE structures; and the far arm's shoulder and elbow (in the 1D run also the struck ankle) are at their rigid engine limits inside the window (the run's hic15_warning, joint_limit_steps; issue 15)."
   - id: figure13.hic15.hybrid_below_passive
     section: figure13
     quantity: "HIC15 hybrid below passive"
@@ -287,7 +287,7 @@ items:
     ours: impact.hybrid.hic15
     agree: {less_than: impact.passive.hic15}
     margin: 0.05
-    why: "Not traced. Each HIC15 is one short head-bonnet pulse whose height depends on where and how fast the head lands (head impact speed and WAD in the runs' summary.json) on a placeholder bonnet; differences of that pulse between the runs outweigh what the leg muscles change."
+    why: "Not traced. Each HIC15 is one short head strike whose height depends on where and how fast the head lands (head_impact_zone, wad_head_m, head_impact_speed_mps in the runs' summary.json) on placeholder vehicle stiffnesses; differences of that strike between the runs outweigh what the leg muscles change."
   - id: figure13.hic15.1d_highest
     section: figure13
     quantity: "HIC15 1D above passive"
@@ -297,7 +297,7 @@ items:
     ours: impact.1d.hic15
     agree: {greater_than: impact.passive.hic15}
     margin: 0.05
-    why: "The paper's 1D run is the highest from its patella pulled out of the joint, which our hinged patella cannot do; each of our HIC15 is one short head-bonnet pulse on a placeholder bonnet."
+    why: "The paper's 1D run is the highest from its patella pulled out of the joint, which our hinged patella cannot do; each of our HIC15 is one short head strike on placeholder vehicle stiffnesses."
   - id: figure13.peak.passive
     section: figure13
     quantity: "head COG acceleration peak, passive"
@@ -306,7 +306,7 @@ items:
     source: "Kinematic response: 'the acceleration of the head COG being 18% higher (0.51 mm/ms²) than in the active model (0.43 mm/ms²)': 0.51 mm/ms² = 510 m/s² = 52.0 g"
     ours: impact.passive.head_peak_g
     agree: {ratio_within: 2}
-    why: "Our peaks come from a short, hard head-bonnet pulse (placeholder bonnet stiffness, data/vehicles/fcr.yaml) or, in some runs, from an earlier spike away from the head contact (a neck joint at its limit, issue 15: compare head_acc_peak_t_s with hic15_t1_s in the run's summary.json)."
+    why: "Our peaks are the head's strike on the vehicle (about 1 ms after head contact) on placeholder bonnet and windscreen stiffnesses (data/vehicles/fcr.yaml), with the far arm's shoulder and elbow at their rigid engine limits in that window (hic15_warning; issue 15)."
   - id: figure13.peak.hybrid
     section: figure13
     quantity: "head COG acceleration peak, hybrid"
@@ -315,7 +315,7 @@ items:
     source: "Kinematic response: 0.43 mm/ms² = 430 m/s² = 43.8 g"
     ours: impact.hybrid.head_peak_g
     agree: {ratio_within: 2}
-    why: "Our peaks come from a short, hard head-bonnet pulse (placeholder bonnet stiffness, data/vehicles/fcr.yaml) or, in some runs, from an earlier spike away from the head contact (a neck joint at its limit, issue 15: compare head_acc_peak_t_s with hic15_t1_s in the run's summary.json)."
+    why: "Our peaks are the head's strike on the vehicle (about 1 ms after head contact) on placeholder bonnet and windscreen stiffnesses (data/vehicles/fcr.yaml), with the far arm's shoulder and elbow at their rigid engine limits in that window (hic15_warning; issue 15)."
   - id: figure13.peak.1d
     section: figure13
     quantity: "head COG acceleration peak, 1D"
@@ -324,7 +324,7 @@ items:
     source: "Kinematic response: 'an increased head COG acceleration of 77.6 mm/ms²', read as 0.776 mm/ms² = 776 m/s² = 79.1 g (77.6 mm/ms² would be 7900 g, which a HIC15 of 216.8 cannot hold; our reading, not the paper's words)"
     ours: impact.1d.head_peak_g
     agree: {ratio_within: 2}
-    why: "Our peaks come from a short, hard head-bonnet pulse (placeholder bonnet stiffness, data/vehicles/fcr.yaml) or, in some runs, from an earlier spike away from the head contact (a neck joint at its limit, issue 15: compare head_acc_peak_t_s with hic15_t1_s in the run's summary.json)."
+    why: "Our peaks are the head's strike on the vehicle (about 1 ms after head contact) on placeholder bonnet and windscreen stiffnesses (data/vehicles/fcr.yaml), with the far arm's shoulder and elbow at their rigid engine limits in that window (hic15_warning; issue 15)."
   - id: figure13.peak.passive_above_hybrid
     section: figure13
     quantity: "head acceleration peak, passive above hybrid"
@@ -334,7 +334,7 @@ items:
     ours: impact.passive.head_peak_g
     agree: {greater_than: impact.hybrid.head_peak_g}
     margin: 0.05
-    why: "Our peaks come from a short, hard head-bonnet pulse (placeholder bonnet stiffness, data/vehicles/fcr.yaml) or, in some runs, from an earlier spike away from the head contact (a neck joint at its limit, issue 15: compare head_acc_peak_t_s with hic15_t1_s in the run's summary.json)."
+    why: "Our peaks are the head's strike on the vehicle (about 1 ms after head contact) on placeholder bonnet and windscreen stiffnesses (data/vehicles/fcr.yaml), with the far arm's shoulder and elbow at their rigid engine limits in that window (hic15_warning; issue 15)."
 
   # ---- Figure 14
   - id: figure14.femur.hybrid_below_passive
