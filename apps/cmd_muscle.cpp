@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "apps/command.h"
+#include "apps/signals.h"
 #include "bodies/soft/rig/rig_file.h"
 #include "engine/core/error.h"
 #include "muscles/rig.h"
@@ -25,7 +26,9 @@ struct MuscleArgs {
 /// A single-volume rig: runs it and prints one line per strain rate or the force-length summary.
 int run_soft(const MuscleArgs& args) {
   namespace sr = bodies::soft::rig;
-  const sr::SoftRigSpec spec = sr::load_soft_rig(args.rig_file, args.overrides);
+  sr::SoftRigSpec spec = sr::load_soft_rig(args.rig_file, args.overrides);
+  spec.run.keep_going = [] { return !interrupted(); };  // its runs take minutes: Ctrl-C ends them, files kept
+  catch_signals();
   const std::string dir = args.out_dir.empty() ? sr::default_soft_output_dir(spec) : args.out_dir;
   const sr::SoftRigResult r = sr::run_soft_rig(spec, dir);
   std::printf("muscle rig %s (%s, %s, specimen %s, %d nodes, dt %.3g s) -> %s\n", spec.name.c_str(), sr::to_string(spec.kind),

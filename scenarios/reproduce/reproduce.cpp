@@ -152,7 +152,9 @@ struct Stages {
     bodies::soft::rig::SoftRigResult r;
     std::string status, reason;
     try {
-      r = bodies::soft::rig::run_soft_rig(spec, dir("rigs-" + name));
+      bodies::soft::rig::SoftRigSpec interruptible = spec;
+      interruptible.run.keep_going = opt.keep_going;
+      r = bodies::soft::rig::run_soft_rig(interruptible, dir("rigs-" + name));
       status = r.status;
       reason = r.error;
     } catch (const std::exception& e) {

@@ -87,6 +87,25 @@ TEST(Specimen, PulledPassiveSpecimenPassesItsForceFromEndToEnd) {
   EXPECT_LT(s.mid_area, run.mid_area_rest());  // it narrows (nu 0.499)
 }
 
+// keep_going is asked every kKeepGoingEvery steps; false ends the run with a NumericalError naming the specimen.
+TEST(Specimen, KeepGoingFalseInterruptsTheRunAtTheNextQuestion) {
+  SpecimenSettings st;
+  st.kind = FibreKind::passive;
+  st.dt = 1e-5;
+  int asked = 0;
+  st.keep_going = [&asked] { return ++asked < 2; };
+  SpecimenRun run(coarse(), st);
+  for (long i = 0; i < 2 * kKeepGoingEvery - 1; ++i) run.step(0.0);  // asked once, answered true
+  EXPECT_EQ(asked, 1);
+  try {
+    run.step(0.0);
+    FAIL() << "the second question is answered false";
+  } catch (const ped::NumericalError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("specimen 'rabbit_tibialis_anterior_r': interrupted at t = ", 0), 0u) << e.what();
+  }
+  EXPECT_EQ(asked, 2);
+}
+
 // A run continued from a saved state (the stress-strain rig's rates share one settle) goes on as the run it came from.
 TEST(Specimen, RunContinuedFromItsSavedStateGoesOnTheSame) {
   SpecimenSettings st;

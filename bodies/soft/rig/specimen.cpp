@@ -165,6 +165,7 @@ MuscleVolume build_specimen_volume(const SpecimenSpec& spec) {
 
 struct SpecimenRun::Impl {
   SpecimenSettings settings;
+  long steps_since_asked = 0;  ///< world steps since settings.keep_going was last asked
   MuscleVolume volume;
   std::unique_ptr<engine::World> world;
   engine::BodyId fixed, moving;
@@ -328,6 +329,11 @@ void SpecimenRun::step(double speed) {
     throw NumericalError(fmt::format("specimen '{}' at t = {:.6f} s: a tetrahedron inverted (smallest volume ratio J = "
                                      "{:.4g})",
                                      im.volume.name, w.time(), j));
+  if (im.settings.keep_going && ++im.steps_since_asked >= kKeepGoingEvery) {
+    im.steps_since_asked = 0;
+    if (!im.settings.keep_going())
+      throw NumericalError(fmt::format("specimen '{}': interrupted at t = {:.6f} s", im.volume.name, w.time()));
+  }
 }
 
 SpecimenSample SpecimenRun::sample() const {

@@ -28,6 +28,7 @@
 // smallest volume ratio J.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -64,6 +65,9 @@ enum class FibreKind { passive, ehtm, ehtm_modified, mat_s15 };
 const char* to_string(FibreKind k);
 
 /// How one specimen run is set up.
+/// World steps between two questions to SpecimenSettings::keep_going (a few ms of wall time at 12/3).
+inline constexpr long kKeepGoingEvery = 200;
+
 struct SpecimenSettings {
   FibreKind kind = FibreKind::ehtm_modified;
   /// The fibre model's parameters (ModelSpec of muscles/parameter_sets.h): ehtm and ehtm_modified use the
@@ -74,6 +78,9 @@ struct SpecimenSettings {
   muscles::IntegratorSettings integrator;    ///< CVODE by default
   double dt = 1.0e-5;                        ///< world step [s]
   double node_damping = 30.0;                ///< alpha [1/s]: -alpha m_i v_i on every free node
+  /// Asked every kKeepGoingEvery steps; false ends the run with NumericalError "interrupted" (a signal, the CLI's
+  /// Ctrl-C): the rigs' runs take minutes. Empty: never asked.
+  std::function<bool()> keep_going;
 };
 
 /// One instant of a run (after a world step).
