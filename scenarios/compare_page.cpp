@@ -18,12 +18,6 @@ constexpr const char* kPalette[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", 
 
 const char* colour(std::size_t i) { return kPalette[i % std::size(kPalette)]; }
 
-const std::vector<double>& trace(const RunResult& r, const std::string& name) {
-  static const std::vector<double> none;
-  const auto it = r.traces.series.find(name);
-  return it == r.traces.series.end() ? none : it->second;
-}
-
 std::vector<double> scaled(const std::vector<double>& v, double k) {
   std::vector<double> o(v);
   for (double& x : o) x *= k;
@@ -102,7 +96,8 @@ ReportPlot overlay(const std::vector<CompareRun>& runs, const std::string& title
   for (std::size_t i = 0; i < runs.size(); ++i) {
     if (!runs[i].result) continue;
     const RunResult& r = *runs[i].result;
-    p.series.push_back({runs[i].variant.name, scaled(r.traces.t_s, 1e3), trace(r, trace_name(r)), false, colour(i)});
+    p.series.push_back(
+        {runs[i].variant.name, scaled(r.traces.t_s, 1e3), r.traces.series_or_empty(trace_name(r)), false, colour(i)});
   }
   return p;
 }
@@ -117,7 +112,8 @@ std::vector<ReportPlot> plots(const std::vector<CompareRun>& runs) {
     if (!runs[i].result) continue;
     const RunResult& r = *runs[i].result;
     if (r.vehicle && !with_car) with_car = &r;
-    traj.series.push_back({runs[i].variant.name, trace(r, "HC_x"), trace(r, "HC_z"), false, colour(i)});
+    traj.series.push_back(
+        {runs[i].variant.name, r.traces.series_or_empty("HC_x"), r.traces.series_or_empty("HC_z"), false, colour(i)});
     if (r.head) {
       const auto& h = r.head->assessment;
       acc.series.push_back({runs[i].variant.name, scaled(r.head->t_s, 1e3), h.resultant_g, false, colour(i)});

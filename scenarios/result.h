@@ -165,6 +165,12 @@ struct RunTraces {
   /// (resultants, struck side) [N, N·m]; "energy_kinetic", "energy_error" [J]; "soft_j_min" [-];
   /// "swing_knee_included", "swing_hip_included" [deg] (the gait swing).
   std::map<std::string, std::vector<double>> series;
+  /// The series of that name, or an empty one when the run has none (e.g. a section it did not record).
+  const std::vector<double>& series_or_empty(const std::string& name) const {
+    static const std::vector<double> none;
+    const auto it = series.find(name);
+    return it == series.end() ? none : it->second;
+  }
   std::vector<Snapshot> snapshots;
 };
 

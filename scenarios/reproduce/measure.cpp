@@ -76,12 +76,6 @@ void measure_swing(const std::string& model, const scenarios::CompareRun& run, j
   m[k + "hip_at_peak_deg"] = s.hip_at_peak_deg;
 }
 
-const std::vector<double>& trace(const RunResult& r, const std::string& name) {
-  static const std::vector<double> none;
-  const auto it = r.traces.series.find(name);
-  return it == r.traces.series.end() ? none : it->second;
-}
-
 /// Head contact since the run's start [s] (NaN without one).
 double head_contact_since_start(const RunResult& r) {
   if (!r.vehicle || !r.vehicle->first_contact_time_s || !r.vehicle->head_impact_time_s) return kNaN;
@@ -112,8 +106,9 @@ void measure_impact(const std::string& model, const scenarios::CompareRun& run, 
   if (passive && passive != &r) {
     const double until = std::fmin(head_contact_since_start(r), head_contact_since_start(*passive));
     m[k + "head_path_rms_to_passive_mm"] =
-        num(1e3 * path_rms_distance(r.traces.t_s, trace(r, "HC_x"), trace(r, "HC_z"), passive->traces.t_s,
-                                    trace(*passive, "HC_x"), trace(*passive, "HC_z"),
+        num(1e3 * path_rms_distance(r.traces.t_s, r.traces.series_or_empty("HC_x"), r.traces.series_or_empty("HC_z"),
+                                    passive->traces.t_s, passive->traces.series_or_empty("HC_x"),
+                                    passive->traces.series_or_empty("HC_z"),
                                     std::isfinite(until) ? until : std::numeric_limits<double>::infinity()));
   }
 }

@@ -29,12 +29,6 @@ ReportPlot plot(std::string title, std::string x, std::string y, bool equal = fa
   return ReportPlot{std::move(title), std::move(x), std::move(y), {}, std::nullopt, "", equal, {}};
 }
 
-const std::vector<double>& trace(const RunResult& r, const std::string& name) {
-  static const std::vector<double> none;
-  const auto it = r.traces.series.find(name);
-  return it == r.traces.series.end() ? none : it->second;
-}
-
 /// Time since the run's start [ms].
 std::vector<double> since_start_ms(const std::vector<double>& t) {
   std::vector<double> o(t);
@@ -136,8 +130,8 @@ void swing_plots(const Reproduction& r, ReportSection& sec) {
     if (!run.result) continue;
     const auto t = since_start_ms(run.result->traces.t_s);
     if (!t.empty()) t_end = std::max(t_end, t.back());
-    knee.series.push_back({model, t, trace(*run.result, "swing_knee_included"), false, model_colour(model)});
-    hip.series.push_back({model, t, trace(*run.result, "swing_hip_included"), false, model_colour(model)});
+    knee.series.push_back({model, t, run.result->traces.series_or_empty("swing_knee_included"), false, model_colour(model)});
+    hip.series.push_back({model, t, run.result->traces.series_or_empty("swing_hip_included"), false, model_colour(model)});
     if (run.result->swing)
       knee.series.push_back({model + " peak", {1e3 * run.result->swing->peak_time_s}, {run.result->swing->knee_at_peak_deg},
                              true, model_colour(model)});
@@ -174,7 +168,8 @@ void trajectory_plots(const Reproduction& r, ReportSection& sec) {
       std::string name = kLandmarks[k];
       if (name == "AC") name = fmt::format("AC_{}", static_cast<char>(std::toupper(side)));
       else if (name == "KR" || name == "AR") name = fmt::format("{}{}", name[0], static_cast<char>(std::toupper(side)));
-      p.series.push_back({name, trace(res, name + "_x"), trace(res, name + "_z"), false, kColours[k]});
+      p.series.push_back(
+          {name, res.traces.series_or_empty(name + "_x"), res.traces.series_or_empty(name + "_z"), false, kColours[k]});
     }
     if (res.vehicle) p.series.push_back(profile_near(res, p));
     sec.plots.push_back(p);
@@ -205,7 +200,8 @@ void section_force_plots(const Reproduction& r, ReportSection& sec) {
       if (it == r.runs.impacts.end() || !it->second.result) continue;
       const auto& res = *it->second.result;
       const std::string name = (femur ? res.bones.femur_section : res.bones.tibia_section) + "_shear_N";
-      p.series.push_back({model, since_start_ms(res.traces.t_s), trace(res, name), false, model_colour(model)});
+      p.series.push_back(
+          {model, since_start_ms(res.traces.t_s), res.traces.series_or_empty(name), false, model_colour(model)});
     }
     sec.plots.push_back(p);
   }
